@@ -1,0 +1,1 @@
+# Benchmarks land with the speed-against-error work.

@@ -1,0 +1,2 @@
+add_executable(bsn-print-normals print_normals.cpp)
+target_link_libraries(bsn-print-normals PRIVATE bsnormal::bsnormal bsnormal_suite)

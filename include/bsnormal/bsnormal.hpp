@@ -1,0 +1,7 @@
+#pragma once
+// bsnormal: smooth per-hit shading normals on coarse triangle meshes. The whole public API.
+
+#include <bsnormal/error.hpp>
+#include <bsnormal/mesh.hpp>
+#include <bsnormal/mesh_view.hpp>
+#include <bsnormal/normal_field.hpp>

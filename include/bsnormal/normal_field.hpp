@@ -1,0 +1,91 @@
+#pragma once
+// bsnormal::NormalField: smooth shading normals on a coarse triangle mesh.
+//
+//   auto field = bsnormal::NormalField::build({positions, triangles});   // once, allocates
+//   glm::vec3 n = field.evaluateNormal(hit.primID, {hit.u, hit.v});       // per hit, no allocation
+//
+// The method and its maths: docs/method.md.
+
+#include <bsnormal/export.hpp>
+#include <bsnormal/mesh_view.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+namespace bsnormal {
+
+/// How the normal inside a face is computed. Chosen at build time; the field stores only what
+/// the chosen method reads.
+enum class Method : std::uint8_t {
+    Flat,     ///< the face's geometric normal: faceted
+    Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
+    BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
+};
+
+/// How computed vertex normals weight the normals of the faces around a vertex. Ignored when the
+/// mesh supplies normals.
+enum class VertexWeighting : std::uint8_t {
+    Uniform,  ///< plain average of the unit face normals (the seed paper's choice)
+    Area,     ///< weighted by face area
+    Angle,    ///< weighted by the face's corner angle at the vertex (Thurmer and Wuthrich 1998)
+};
+
+struct Options {
+    Method method = Method::BSpline;
+    /// Default chosen by measurement: docs/results.md, "Choice of the default weighting".
+    VertexWeighting weighting = VertexWeighting::Angle;
+    /// An edge whose dihedral angle (the angle between its two face normals) exceeds this stays
+    /// hard: the faces on either side get separate vertex normals and nothing is smoothed across
+    /// it. In [0, 180]; 180 keeps every manifold, consistently wound edge smooth.
+    float creaseAngleDegrees = 180.0f;
+};
+
+/// An immutable normal field over one mesh. Build once (allocates, may throw), then evaluate from
+/// any number of threads (const, noexcept, allocation-free). Copies share nothing mutable.
+class BSNORMAL_API NormalField {
+public:
+    /// Preprocesses `mesh` for `options.method`: validation, vertex normals, per-edge data.
+    /// Time and memory are linear in the mesh size; the mesh arrays are not kept.
+    ///
+    /// Throws Error naming the culprit when a position or supplied normal is NaN or infinite
+    /// (vertex index), a supplied normal has zero length (vertex index), a triangle indexes a
+    /// vertex out of range (triangle index), `normals` is non-empty but not the size of
+    /// `positions`, there are more than 2^32 - 1 triangles, or `options` is out of range.
+    /// Everything else is valid input and evaluates to finite unit normals; the fallbacks for
+    /// degenerate geometry (zero-area triangles, face normals that cancel) are in docs/method.md.
+    static NormalField build(const MeshView& mesh, const Options& options = {});
+
+    /// The shading normal at a point of a face.
+    ///
+    /// `face`: index into MeshView::triangles; precondition face < faceCount() (asserted in debug
+    /// builds). `barycentric` = (u, v): the weights of the face's second and third vertex, the
+    /// first gets 1 - u - v (Embree's RTCHit u/v, OptiX's optixGetTriangleBarycentrics, pbrt's
+    /// b1/b2). Points in the closed triangle, and up to 1e-6 outside it, give a finite unit normal.
+    ///
+    /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
+    /// to the vertex normal at each vertex and, across smooth edges, continuous between faces.
+    glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept;
+
+    std::size_t faceCount() const noexcept;
+    /// Heap bytes held by the field (its records and normal tables), excluding sizeof(*this).
+    std::size_t memoryBytes() const noexcept;
+    Method method() const noexcept;
+
+    /// An empty field: faceCount() == 0, nothing may be evaluated.
+    NormalField() noexcept;
+    NormalField(const NormalField& other);
+    NormalField(NormalField&& other) noexcept;
+    NormalField& operator=(const NormalField& other);
+    NormalField& operator=(NormalField&& other) noexcept;
+    ~NormalField();
+
+private:
+    struct Storage;  // method-specific records: src/field_storage.hpp
+    std::unique_ptr<Storage> storage_;
+};
+
+}  // namespace bsnormal

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test command: install the dependencies, build everything, run every test.
+# Usage: scripts/check.sh [build-dir]   (default: build/check)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build/check}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+"$root/scripts/install-dependencies.sh"
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$jobs"
+ctest --test-dir "$build" --output-on-failure -j "$jobs"

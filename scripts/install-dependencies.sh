@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs bsnormal's build and test dependencies from Debian 12's archive (skips what is there).
+set -euo pipefail
+packages=(cmake g++ make libglm-dev catch2 libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

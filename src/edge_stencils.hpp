@@ -1,0 +1,28 @@
+#pragma once
+// Step 5: the B-spline edge detail of every face edge (docs/method.md, sections 3-5).
+
+#include "creases.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace bsnormal::detail {
+
+/// What one edge adds to the Phong blend of its face. For the edge from corner s to corner e of
+/// a face, with barycentric weights ls, le of those corners, the unnormalized normal gains
+///     ls * le * (mid + (le - ls) * skew).
+/// It vanishes on the face's other two edges, and both faces of a smooth edge get the same curve
+/// along it (their skews have opposite signs because they run the edge in opposite directions).
+struct EdgeDetail {
+    glm::dvec3 mid{0.0};   ///< quadratic part: -(D_s + D_e) / 4
+    glm::dvec3 skew{0.0};  ///< cubic part: (D_s - D_e) / 12
+};
+
+/// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
+std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
+                                           std::span<const glm::uvec3> triangles, const Fans& fans,
+                                           const FaceGeometry& geometry);
+
+}  // namespace bsnormal::detail

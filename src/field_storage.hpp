@@ -1,0 +1,36 @@
+#pragma once
+// The records a NormalField keeps, per method. Only the chosen method's arrays are filled.
+
+#include <bsnormal/normal_field.hpp>
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace bsnormal {
+
+namespace detail {
+
+/// Per face of the BSpline method: the three corner normal indices and, per edge k (corner k to
+/// corner k+1), the EdgeDetail coefficients in float.
+struct BSplineFace {
+    glm::uvec3 normalIndex;
+    glm::vec3 mid[3];
+    glm::vec3 skew[3];
+};
+
+}  // namespace detail
+
+struct NormalField::Storage {
+    Method method = Method::Flat;
+    std::uint32_t faceCount = 0;
+    std::vector<glm::vec3> faceNormals;    ///< every method: per face, unit (hemisphere of the result)
+    std::vector<glm::vec3> vertexNormals;  ///< Phong, BSpline: per fan, unit
+    std::vector<glm::uvec3> corners;       ///< Phong: per face, indices into vertexNormals
+    std::vector<detail::BSplineFace> bspline;
+
+    std::size_t memoryBytes() const;
+};
+
+}  // namespace bsnormal

@@ -1,0 +1,38 @@
+#pragma once
+// Step 2: which half-edges of a triangle soup share an edge.
+//
+// Corner c = 3 f + k is vertex k of face f; half-edge c runs from that corner's vertex to the next
+// one (k + 1 mod 3) of the same face.
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace bsnormal::detail {
+
+inline constexpr std::uint32_t kNone = 0xffffffffu;
+
+inline std::uint32_t nextCorner(std::uint32_t c) { return c % 3 == 2 ? c - 2 : c + 1; }
+inline std::uint32_t prevCorner(std::uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; }
+
+struct EdgeTopology {
+    /// Per half-edge: its undirected edge, or kNone when both ends are the same vertex.
+    std::vector<std::uint32_t> edgeOfHalfEdge;
+    /// The half-edges of edge e are halfEdges[first[e]] .. halfEdges[first[e + 1] - 1], in
+    /// increasing order. One half-edge: a boundary; two: manifold; more: non-manifold.
+    std::vector<std::uint32_t> first;
+    std::vector<std::uint32_t> halfEdges;
+
+    std::size_t edgeCount() const { return first.size() - 1; }
+    std::span<const std::uint32_t> halfEdgesOf(std::uint32_t edge) const {
+        return {halfEdges.data() + first[edge], halfEdges.data() + first[edge + 1]};
+    }
+};
+
+/// Groups the half-edges by undirected edge with two counting-sort passes: O(V + F) time and
+/// memory, whatever the valences.
+EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount);
+
+}  // namespace bsnormal::detail

@@ -1,0 +1,193 @@
+// Hard cases: degenerate and broken geometry builds and evaluates to finite unit normals with the
+// documented fallbacks; extreme offsets and scales change nothing but rounding.
+
+#include "surfaces.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <random>
+
+using namespace bsnormal;
+using bsnormal::test::degreesBetween;
+
+namespace {
+
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline};
+
+glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
+    const auto& t = mesh.triangles[f];
+    const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+    return glm::normalize(glm::cross(b - a, c - a));
+}
+
+// Every method, every face, a grid over the closed triangle: finite and unit.
+bool allFiniteUnit(const MeshView& view, float crease = 180.0f) {
+    for (Method method : kMethods) {
+        const auto field = NormalField::build(view, {method, VertexWeighting::Angle, crease});
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+            for (const glm::vec2 at : test::closedTriangleGrid(6))
+                if (!test::isUnit(field.evaluateNormal(f, at))) return false;
+    }
+    return true;
+}
+
+// A curved strip of quads on z = x^2/4 (a cylinder-like sheet), two triangles per quad.
+Mesh curvedSheet(int n) {
+    Mesh mesh;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const float x = -1.0f + 2.0f * i / n, y = -1.0f + 2.0f * j / n;
+            mesh.positions.push_back({x, y, 0.25f * x * x});
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            mesh.triangles.push_back({a, b, c});
+            mesh.triangles.push_back({a, c, d});
+        }
+    return mesh;
+}
+
+}  // namespace
+
+TEST_CASE("Hard cases: zero-area triangles are valid and evaluate finite", "[hard cases]") {
+    Mesh mesh = curvedSheet(4);
+    const auto n = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.push_back(0.5f * (mesh.positions[0] + mesh.positions[1]));  // on edge 0-1
+    mesh.positions.push_back(mesh.positions[7]);                                // coincident with 7
+    mesh.triangles.push_back({0, 1, n});                                        // collinear
+    mesh.triangles.push_back({7, n + 1, 8});                                    // two coincident points
+    mesh.triangles.push_back({3, 3, 3});                                        // one point
+    mesh.triangles.push_back({5, 6, 5});                                        // repeated index
+    CHECK(allFiniteUnit(mesh.view()));
+
+    // A degenerate face does not disturb its neighbours: they shade as without it.
+    const Mesh clean = curvedSheet(4);
+    const auto withDegenerate = NormalField::build(mesh.view());
+    const auto without = NormalField::build(clean.view());
+    double worst = 0.0;
+    for (std::uint32_t f = 0; f < clean.triangles.size(); ++f)
+        for (const glm::vec2 at : test::closedTriangleGrid(4))
+            worst = std::max(worst, degreesBetween(withDegenerate.evaluateNormal(f, at), without.evaluateNormal(f, at)));
+    CHECK(worst <= 1e-4);
+}
+
+TEST_CASE("Hard cases: slivers keep their own geometric normal", "[hard cases]") {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1e-6f, 0}, {0.5f, -1.0f, 0.2f}};
+    mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
+    CHECK(allFiniteUnit(mesh.view()));
+    const auto flat = NormalField::build(mesh.view(), {Method::Flat});
+    CHECK(degreesBetween(flat.evaluateNormal(0, {0.2f, 0.2f}), {0, 0, 1}) < 1e-3);
+}
+
+TEST_CASE("Hard cases: a fin whose face normals cancel falls back to its face normals", "[hard cases]") {
+    // Two triangles folded onto each other along edge 0-1: dihedral 180 degrees, smooth at the
+    // default crease angle, so the vertex normals of 0 and 1 would be zero.
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, 1, 0}};
+    mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
+    CHECK(allFiniteUnit(mesh.view()));
+    for (Method method : kMethods) {
+        const auto field = NormalField::build(mesh.view(), {method});
+        for (const glm::vec2 at : test::closedTriangleGrid(6)) {
+            CHECK(degreesBetween(field.evaluateNormal(0, at), {0, 0, 1}) < 1e-4);
+            CHECK(degreesBetween(field.evaluateNormal(1, at), {0, 0, -1}) < 1e-4);
+        }
+    }
+}
+
+TEST_CASE("Hard cases: non-manifold and boundary edges", "[hard cases]") {
+    // Three faces on edge 0-1 (a book with three pages), each page also has boundary edges.
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5f}, {-0.5f, 0.8f, 0.5f}, {-0.5f, -0.8f, 0.5f}};
+    mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+    CHECK(allFiniteUnit(mesh.view()));
+    // Nothing is smoothed across a non-manifold edge: each page is flat.
+    const auto field = NormalField::build(mesh.view());
+    for (std::uint32_t f = 0; f < 3; ++f)
+        CHECK(degreesBetween(field.evaluateNormal(f, {0.3f, 0.3f}), faceNormal(mesh, f)) < 1e-4);
+}
+
+TEST_CASE("Hard cases: a flipped face stays on its own counter-clockwise side", "[hard cases]") {
+    suite::Surface sphere = suite::uvSphere(16, 8);
+    const std::uint32_t flipped = 40;
+    std::swap(sphere.mesh.triangles[flipped][1], sphere.mesh.triangles[flipped][2]);
+    for (Method method : kMethods)
+        for (bool supplied : {false, true}) {
+            INFO("method " << int(method) << (supplied ? ", supplied normals" : ", computed normals"));
+            const auto field = NormalField::build(supplied ? sphere.mesh.view() : sphere.mesh.viewWithoutNormals(),
+                                                  {method});
+            const glm::dvec3 ng = faceNormal(sphere.mesh, flipped);
+            double lowest = 1.0;
+            for (const glm::vec2 at : test::closedTriangleGrid(8)) {
+                const glm::vec3 n = field.evaluateNormal(flipped, at);
+                CHECK(test::isUnit(n));
+                lowest = std::min(lowest, glm::dot(glm::dvec3(n), ng));
+            }
+            CHECK(lowest >= -1e-6);
+        }
+}
+
+TEST_CASE("Hard cases: an offset of 1e5 and a scale of 1e-5 change nothing but rounding", "[hard cases]") {
+    const suite::Surface base = suite::torus(24, 8);
+    for (bool offset : {true, false}) {
+        Mesh moved = base.mesh;
+        for (auto& p : moved.positions) p = offset ? 100.0f * p + glm::vec3(1e5f) : 1e-5f * p;
+        Mesh reference = base.mesh;
+        if (offset)
+            for (auto& p : reference.positions) p = 100.0f * p;
+        INFO((offset ? "offset 1e5 (torus scaled to R = 100)" : "scaled by 1e-5"));
+        for (Method method : kMethods) {
+            const auto a = NormalField::build(moved.viewWithoutNormals(), {method});
+            const auto b = NormalField::build(reference.viewWithoutNormals(), {method});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < a.faceCount(); ++f)
+                for (const glm::vec2 at : test::closedTriangleGrid(4))
+                    worst = std::max(worst, degreesBetween(a.evaluateNormal(f, at), b.evaluateNormal(f, at)));
+            // Offset: float positions near 1e5 are rounded to 1/128, 8e-5 of the radius 100.
+            CHECK(worst <= (offset ? 0.05 : 1e-3));
+        }
+    }
+}
+
+TEST_CASE("Hard cases: a 64-triangle fan around one vertex", "[hard cases]") {
+    Mesh mesh;
+    mesh.positions.push_back({0, 0, 0});
+    for (int i = 0; i < 64; ++i) {
+        const float phi = 2.0f * std::numbers::pi_v<float> * i / 64;
+        mesh.positions.push_back({std::cos(phi), std::sin(phi), -0.3f});
+    }
+    for (std::uint32_t i = 0; i < 64; ++i) mesh.triangles.push_back({0, 1 + i, 1 + (i + 1) % 64});
+    CHECK(allFiniteUnit(mesh.view()));
+    const auto field = NormalField::build(mesh.view());
+    for (std::uint32_t f = 0; f < 64; ++f) CHECK(degreesBetween(field.evaluateNormal(f, {0, 0}), {0, 0, 1}) < 1e-3);
+    for (const auto& e : test::sharedEdges(mesh))
+        for (float t = 0.0f; t <= 1.0f; t += 0.125f)
+            CHECK(degreesBetween(field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t)),
+                                 field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t))) <= 1e-4);
+}
+
+TEST_CASE("Hard cases: 1e5 seeded random hits per mesh are finite and unit", "[hard cases][random]") {
+    std::vector<suite::Surface> surfaces = {suite::uvSphere(32, 16), suite::icosphere(1), suite::torus(48, 12),
+                                            suite::planarLattice(6), suite::cube(2),      suite::cone(32),
+                                            suite::ellipsoid(32, 16), suite::cylinder(24, 8)};
+    std::mt19937 rng(20261213);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (const auto& surface : surfaces)
+        for (Method method : kMethods) {
+            INFO(surface.name << ", method " << int(method));
+            const auto field = NormalField::build(surface.mesh.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
+            std::uniform_int_distribution<std::uint32_t> face(0, static_cast<std::uint32_t>(field.faceCount() - 1));
+            std::size_t bad = 0;
+            for (int i = 0; i < 100000; ++i) {
+                float u = unit(rng), v = unit(rng);
+                if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+                if (!test::isUnit(field.evaluateNormal(face(rng), {u, v}))) ++bad;
+            }
+            CHECK(bad == 0);
+        }
+}

@@ -1,0 +1,57 @@
+// The field is a property of the surface, not of how it is written down: rotating the mesh rotates
+// the normals, and starting a face at another vertex changes nothing.
+
+#include "surfaces.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+using namespace bsnormal;
+using bsnormal::test::degreesBetween;
+
+TEST_CASE("Invariance: rotating the mesh rotates the normals", "[invariance]") {
+    const glm::dquat rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
+    for (const auto& surface : {suite::torus(48, 12), suite::icosphere(1), suite::ellipsoid(32, 16)})
+        for (Method method : {Method::Flat, Method::Phong, Method::BSpline}) {
+            INFO(surface.name << ", method " << int(method));
+            Mesh rotated = surface.mesh;
+            for (auto& p : rotated.positions) p = glm::vec3(rotation * glm::dvec3(p));
+            const auto a = NormalField::build(surface.mesh.viewWithoutNormals(), {method});
+            const auto b = NormalField::build(rotated.viewWithoutNormals(), {method});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < a.faceCount(); ++f)
+                for (const glm::vec2 at : test::closedTriangleGrid(4))
+                    worst = std::max(worst, degreesBetween(rotation * glm::dvec3(a.evaluateNormal(f, at)),
+                                                           b.evaluateNormal(f, at)));
+            CHECK(worst <= 1e-3);
+        }
+}
+
+TEST_CASE("Invariance: a cyclic permutation of a face's vertices changes nothing", "[invariance]") {
+    for (const auto& surface : {suite::torus(48, 12), suite::icosphere(1), suite::cube(2)})
+        for (Method method : {Method::Flat, Method::Phong, Method::BSpline}) {
+            INFO(surface.name << ", method " << int(method));
+            Mesh permuted = surface.mesh;
+            for (std::size_t f = 0; f < permuted.triangles.size(); ++f) {
+                const glm::uvec3 t = permuted.triangles[f];
+                if (f % 3 == 1) permuted.triangles[f] = {t[1], t[2], t[0]};
+                if (f % 3 == 2) permuted.triangles[f] = {t[2], t[0], t[1]};
+            }
+            const auto a = NormalField::build(surface.mesh.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
+            const auto b = NormalField::build(permuted.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < a.faceCount(); ++f)
+                for (const glm::vec2 at : test::closedTriangleGrid(4)) {
+                    // Weights (w0, w1, w2) of the original corners; the permuted face starts at
+                    // corner (f % 3).
+                    const float w[3] = {1.0f - at.x - at.y, at.x, at.y};
+                    const int s = static_cast<int>(f % 3);
+                    const glm::vec2 permutedAt(w[(s + 1) % 3], w[(s + 2) % 3]);
+                    worst = std::max(worst, degreesBetween(a.evaluateNormal(f, at), b.evaluateNormal(f, permutedAt)));
+                }
+            CHECK(worst <= 1e-4);
+        }
+}

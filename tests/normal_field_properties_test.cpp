@@ -1,0 +1,156 @@
+// The five properties the B-spline field promises (docs/method.md, section 6), on the analytic
+// surfaces: interpolation, continuity, planar exactness, quadratic reproduction, finite unit results.
+
+#include "surfaces.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+using namespace bsnormal;
+using bsnormal::test::degreesBetween;
+
+namespace {
+
+std::vector<suite::Surface> propertySurfaces() {
+    return {suite::uvSphere(32, 16), suite::icosphere(1), suite::torus(48, 12), suite::planarLattice(6),
+            suite::cube(2)};
+}
+
+// The dihedral angle test the library applies, recomputed here from the positions.
+bool isSmooth(const Mesh& mesh, const test::SharedEdge& e, float creaseDegrees) {
+    const bool forward0 = e.to[0] == (e.from[0] + 1) % 3, forward1 = e.to[1] == (e.from[1] + 1) % 3;
+    if (forward0 == forward1) return false;  // both faces run the edge the same way: inconsistent winding
+    glm::dvec3 n[2];
+    for (int s = 0; s < 2; ++s) {
+        const auto& t = mesh.triangles[e.face[s]];
+        const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+        n[s] = glm::normalize(glm::cross(b - a, c - a));
+    }
+    return degreesBetween(n[0], n[1]) <= creaseDegrees;
+}
+
+const Options kBSpline{Method::BSpline, VertexWeighting::Angle, 180.0f};
+
+}  // namespace
+
+TEST_CASE("BSpline: interpolates supplied vertex normals at every corner", "[bspline][properties]") {
+    for (const auto& surface : propertySurfaces()) {
+        INFO(surface.name);
+        const auto field = NormalField::build(surface.mesh.view(), {Method::BSpline, {}, surface.creaseAngleDegrees});
+        double worst = 0.0;
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const glm::dvec3 expected(surface.mesh.normals[surface.mesh.triangles[f][k]]);
+                worst = std::max(worst, degreesBetween(field.evaluateNormal(f, test::cornerBarycentric(k)), expected));
+            }
+        CHECK(worst <= 1e-4);
+    }
+}
+
+TEST_CASE("BSpline: equals Phong at the vertices with computed normals", "[bspline][properties]") {
+    for (const auto& surface : propertySurfaces())
+        for (auto weighting : {VertexWeighting::Uniform, VertexWeighting::Area, VertexWeighting::Angle}) {
+            INFO(surface.name << ", weighting " << int(weighting));
+            const MeshView view = surface.mesh.viewWithoutNormals();
+            const auto bspline = NormalField::build(view, {Method::BSpline, weighting, surface.creaseAngleDegrees});
+            const auto phong = NormalField::build(view, {Method::Phong, weighting, surface.creaseAngleDegrees});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < bspline.faceCount(); ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec2 at = test::cornerBarycentric(k);
+                    worst = std::max(worst, degreesBetween(bspline.evaluateNormal(f, at), phong.evaluateNormal(f, at)));
+                }
+            CHECK(worst <= 1e-4);
+        }
+}
+
+TEST_CASE("BSpline: both faces of a smooth edge give the same normal along it", "[bspline][properties]") {
+    for (const auto& surface : propertySurfaces())
+        for (bool supplied : {true, false}) {
+            INFO(surface.name << (supplied ? ", supplied normals" : ", computed normals"));
+            const MeshView view = supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals();
+            const auto field = NormalField::build(view, {Method::BSpline, {}, surface.creaseAngleDegrees});
+            double worst = 0.0;
+            std::size_t checked = 0;
+            for (const auto& e : test::sharedEdges(surface.mesh)) {
+                if (!isSmooth(surface.mesh, e, surface.creaseAngleDegrees)) continue;
+                ++checked;
+                for (float t = 0.0f; t <= 1.0f; t += 0.0625f) {
+                    const glm::vec3 n0 = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
+                    const glm::vec3 n1 = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
+                    worst = std::max(worst, degreesBetween(n0, n1));
+                }
+            }
+            CHECK(checked > 0);
+            CHECK(worst <= 1e-4);
+        }
+}
+
+TEST_CASE("BSpline: planar regions get exactly the face normal", "[bspline][properties]") {
+    for (const auto& surface : {suite::planarLattice(6), suite::cube(3)}) {
+        INFO(surface.name);
+        const auto field =
+            NormalField::build(surface.mesh.viewWithoutNormals(), {Method::BSpline, {}, surface.creaseAngleDegrees});
+        double worst = 0.0;
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+            const auto& t = surface.mesh.triangles[f];
+            const glm::dvec3 a(surface.mesh.positions[t[0]]), b(surface.mesh.positions[t[1]]),
+                c(surface.mesh.positions[t[2]]);
+            const glm::dvec3 faceNormal = glm::normalize(glm::cross(b - a, c - a));
+            for (const glm::vec2 at : test::closedTriangleGrid(8))
+                worst = std::max(worst, degreesBetween(field.evaluateNormal(f, at), faceNormal));
+        }
+        CHECK(worst <= 1e-5);
+    }
+}
+
+// A quadratic field q whose length is the same (sqrt 3) at every vertex of a 4 x 4 lattice
+// (w(x) = x^2 - 3x takes only the values 0 and -2 at x = 0..3, so w + 1 = +-1), so the normalized
+// normals the field receives are q / sqrt(3) exactly: a quadratic it must reproduce. The tilts
+// reach 45 degrees, so this is far from the face normal.
+TEST_CASE("BSpline: reproduces a quadratic normal field on a regular planar lattice", "[bspline][properties]") {
+    auto w = [](double x) { return x * x - 3.0 * x; };
+    auto q = [&](const glm::dvec3& p) { return glm::dvec3(w(p.x) + 1.0, w(p.y) + 1.0, 1.0); };
+    suite::Surface lattice = suite::planarLattice(3);
+    for (std::size_t i = 0; i < lattice.mesh.positions.size(); ++i)
+        lattice.mesh.normals[i] = glm::vec3(q(glm::dvec3(lattice.mesh.positions[i])));
+    const auto field = NormalField::build(lattice.mesh.view(), kBSpline);
+    const auto phong = NormalField::build(lattice.mesh.view(), {Method::Phong});
+    double worst = 0.0, worstPhong = 0.0;
+    for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+        const auto& t = lattice.mesh.triangles[f];
+        // The corner squares at (3, 0) and (0, 3): their diagonal continues at neither end.
+        if (f == 4 || f == 5 || f == 12 || f == 13) continue;
+        for (const glm::vec2 at : test::closedTriangleGrid(10)) {
+            const glm::dvec3 p = (1.0 - at.x - at.y) * glm::dvec3(lattice.mesh.positions[t[0]]) +
+                                 double(at.x) * glm::dvec3(lattice.mesh.positions[t[1]]) +
+                                 double(at.y) * glm::dvec3(lattice.mesh.positions[t[2]]);
+            const glm::dvec3 expected = glm::normalize(q(p));
+            worst = std::max(worst, glm::length(glm::dvec3(field.evaluateNormal(f, at)) - expected));
+            worstPhong = std::max(worstPhong, glm::length(glm::dvec3(phong.evaluateNormal(f, at)) - expected));
+        }
+    }
+    CHECK(worst <= 1e-5);
+    CHECK(worstPhong > 1e-2);  // the field is far from linear: the check above has teeth
+}
+
+TEST_CASE("Every method: finite unit normals in the closed triangle and 1e-6 outside it", "[properties]") {
+    std::vector<glm::vec2> points = test::closedTriangleGrid(16);
+    const float e = 1e-6f;
+    for (glm::vec2 outside : {glm::vec2(-e, 0.5f), glm::vec2(0.5f, -e), glm::vec2(0.5f + e, 0.5f + e),
+                              glm::vec2(-e, -e), glm::vec2(1.0f + e, -e), glm::vec2(-e, 1.0f + e)})
+        points.push_back(outside);
+    for (const auto& surface : propertySurfaces())
+        for (auto method : {Method::Flat, Method::Phong, Method::BSpline})
+            for (bool supplied : {true, false}) {
+                INFO(surface.name << ", method " << int(method) << (supplied ? ", supplied" : ", computed"));
+                const auto field = NormalField::build(supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals(),
+                                                      {method, {}, surface.creaseAngleDegrees});
+                bool allUnit = true;
+                for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+                    for (const glm::vec2 at : points) allUnit = allUnit && test::isUnit(field.evaluateNormal(f, at));
+                CHECK(allUnit);
+            }
+}

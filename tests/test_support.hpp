@@ -1,0 +1,83 @@
+#pragma once
+// Helpers shared by the tests: angles, edge lists, barycentric sampling.
+
+#include <bsnormal/bsnormal.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+namespace bsnormal::test {
+
+/// Angle between two directions in degrees, computed in double with atan2 (accurate near 0).
+inline double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
+}
+
+/// Barycentric (u, v) of corner k of a face: the weights of its second and third vertex.
+inline glm::vec2 cornerBarycentric(int k) {
+    return k == 0 ? glm::vec2(0.0f) : (k == 1 ? glm::vec2(1.0f, 0.0f) : glm::vec2(0.0f, 1.0f));
+}
+
+/// Barycentric (u, v) of the point with weight t of corner `to` and 1 - t of corner `from`.
+inline glm::vec2 edgeBarycentric(int from, int to, float t) {
+    float w[3] = {0.0f, 0.0f, 0.0f};
+    w[from] = 1.0f - t;
+    w[to] = t;
+    return {w[1], w[2]};
+}
+
+/// A manifold edge shared by two faces: face and corner index of each side's start corner.
+struct SharedEdge {
+    std::uint32_t face[2];
+    int from[2], to[2];  // corner indices (0..2) of the edge's first vertex / second vertex
+};
+
+/// Every edge with exactly two faces, in the order of first appearance.
+inline std::vector<SharedEdge> sharedEdges(const Mesh& mesh) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, int>>> byEdge;
+    for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+            byEdge[std::minmax(a, b)].emplace_back(f, k);
+        }
+    std::vector<SharedEdge> edges;
+    for (const auto& [key, sides] : byEdge) {
+        if (sides.size() != 2) continue;
+        SharedEdge e{};
+        for (int s = 0; s < 2; ++s) {
+            const auto [f, k] = sides[s];
+            e.face[s] = f;
+            // Orient both sides from key.first to key.second.
+            const bool forward = mesh.triangles[f][k] == key.first;
+            e.from[s] = forward ? k : (k + 1) % 3;
+            e.to[s] = forward ? (k + 1) % 3 : k;
+        }
+        edges.push_back(e);
+    }
+    return edges;
+}
+
+/// A regular grid of barycentrics over the closed triangle, vertices and edges included.
+inline std::vector<glm::vec2> closedTriangleGrid(int n) {
+    std::vector<glm::vec2> points;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j) points.emplace_back(float(i) / n, float(j) / n);
+    return points;
+}
+
+/// Unit length and finite.
+inline bool isUnit(const glm::vec3& n, double tolerance = 1e-5) {
+    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) &&
+           std::abs(glm::length(glm::dvec3(n)) - 1.0) <= tolerance;
+}
+
+}  // namespace bsnormal::test
