@@ -21,8 +21,10 @@ struct EdgeDetail {
 };
 
 /// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
+/// `normalsFromPositions`: the fans' normals were computed from the positions, so positions may
+/// correct them (the midpoint pull); supplied normals are reproduced as given.
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
-                                           const FaceGeometry& geometry);
+                                           const FaceGeometry& geometry, bool normalsFromPositions);
 
 }  // namespace bsnormal::detail

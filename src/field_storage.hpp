@@ -20,6 +20,11 @@ struct BSplineFace {
     glm::vec3 skew[3];
 };
 
+/// Per face of the PN method: the three unit mid-edge normals n_01, n_12, n_20.
+struct PNFace {
+    glm::vec3 mid[3];
+};
+
 }  // namespace detail
 
 struct NormalField::Storage {
@@ -27,8 +32,9 @@ struct NormalField::Storage {
     std::uint32_t faceCount = 0;
     std::vector<glm::vec3> faceNormals;    ///< every method: per face, unit (hemisphere of the result)
     std::vector<glm::vec3> vertexNormals;  ///< Phong, BSpline: per fan, unit
-    std::vector<glm::uvec3> corners;       ///< Phong: per face, indices into vertexNormals
+    std::vector<glm::uvec3> corners;       ///< Phong, PN: per face, indices into vertexNormals
     std::vector<detail::BSplineFace> bspline;
+    std::vector<detail::PNFace> pn;
 
     std::size_t memoryBytes() const;
 };

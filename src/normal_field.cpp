@@ -7,6 +7,7 @@
 #include "edge_stencils.hpp"
 #include "face_geometry.hpp"
 #include "field_storage.hpp"
+#include "pn_triangles.hpp"
 #include "topology.hpp"
 #include "validate.hpp"
 #include "vertex_normals.hpp"
@@ -40,7 +41,8 @@ glm::vec3 finish(glm::vec3 n, const glm::vec3& faceNormal) {
 }  // namespace
 
 std::size_t NormalField::Storage::memoryBytes() const {
-    return heapBytes(faceNormals) + heapBytes(vertexNormals) + heapBytes(corners) + heapBytes(bspline);
+    return heapBytes(faceNormals) + heapBytes(vertexNormals) + heapBytes(corners) + heapBytes(bspline) +
+           heapBytes(pn);
 }
 
 NormalField NormalField::build(const MeshView& mesh, const Options& options) {
@@ -64,13 +66,25 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
         storage->vertexNormals.reserve(fans.count());
         for (const glm::dvec3& n : fans.normal) storage->vertexNormals.emplace_back(n);
 
-        if (options.method == Method::Phong) {
+        if (options.method == Method::Phong || options.method == Method::PN) {
             storage->corners.resize(mesh.triangles.size());
             for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
                 for (int k = 0; k < 3; ++k) storage->corners[f][k] = fans.fanOfCorner[3 * f + k];
-        } else {
+        }
+        if (options.method == Method::PN) {
+            storage->pn.resize(mesh.triangles.size());
+            for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const glm::dvec3 pi(mesh.positions[mesh.triangles[f][k]]);
+                    const glm::dvec3 pj(mesh.positions[mesh.triangles[f][(k + 1) % 3]]);
+                    storage->pn[f].mid[k] = glm::vec3(detail::pnMidEdgeNormal(
+                        pi, fans.normal[fans.fanOfCorner[3 * f + k]], pj,
+                        fans.normal[fans.fanOfCorner[3 * f + (k + 1) % 3]]));
+                }
+        }
+        if (options.method == Method::BSpline) {
             const std::vector<detail::EdgeDetail> details =
-                detail::computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry);
+                detail::computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry, mesh.normals.empty());
             storage->bspline.resize(mesh.triangles.size());
             for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
                 detail::BSplineFace& record = storage->bspline[f];
@@ -100,6 +114,15 @@ glm::vec3 NormalField::evaluateNormal(std::uint32_t face, glm::vec2 barycentric)
         const glm::uvec3& i = s.corners[face];
         return finish(a * s.vertexNormals[i[0]] + b * s.vertexNormals[i[1]] + c * s.vertexNormals[i[2]],
                       faceNormal);
+    }
+    case Method::PN: {
+        // Quadratic Bernstein blend; the factor 2 on the mid-edge terms keeps linear precision.
+        const glm::uvec3& i = s.corners[face];
+        const detail::PNFace& r = s.pn[face];
+        const glm::vec3 n = (a * a) * s.vertexNormals[i[0]] + (b * b) * s.vertexNormals[i[1]] +
+                            (c * c) * s.vertexNormals[i[2]] +
+                            2.0f * ((a * b) * r.mid[0] + (b * c) * r.mid[1] + (c * a) * r.mid[2]);
+        return finish(n, faceNormal);
     }
     case Method::BSpline: {
         const detail::BSplineFace& r = s.bspline[face];

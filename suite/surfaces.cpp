@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <numbers>
+#include <random>
 #include <utility>
 
 namespace bsnormal::suite {
@@ -162,6 +163,59 @@ Surface torus(int segments, int sides, double R, double r) {
     return s;
 }
 
+Surface irregularTorus(int segments, int sides, std::uint64_t seed, double R, double r) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+    Surface s;
+    s.name = "irregular torus " + dims(segments, sides);
+    for (int j = 0; j < sides; ++j)
+        for (int i = 0; i < segments; ++i) {
+            const double u = 2.0 * kPi * (i + jitter(rng)) / segments, v = 2.0 * kPi * (j + jitter(rng)) / sides;
+            const glm::dvec3 n(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+            addVertex(s.mesh, glm::dvec3(R * std::cos(u), R * std::sin(u), 0.0) + r * n, n);
+        }
+    std::bernoulli_distribution flip(0.5);
+    auto at = [&](int i, int j) { return static_cast<std::uint32_t>((j % sides) * segments + i % segments); };
+    for (int j = 0; j < sides; ++j)
+        for (int i = 0; i < segments; ++i) {
+            const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            if (flip(rng)) {
+                s.mesh.triangles.push_back({a, b, d});
+                s.mesh.triangles.push_back({b, c, d});
+            } else {
+                s.mesh.triangles.push_back({a, b, c});
+                s.mesh.triangles.push_back({a, c, d});
+            }
+        }
+    s.trueNormal = [R](const glm::dvec3& p) {
+        const glm::dvec3 axis = R * glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+        return glm::normalize(p - axis);
+    };
+    return s;
+}
+
+Surface jitteredIcosphere(int level, std::uint64_t seed) {
+    Surface s = icosphere(level);
+    s.name = "jittered icosphere " + std::to_string(s.mesh.triangles.size());
+    // Shortest edge length of the regular icosphere bounds the move, so no triangle flips.
+    double shortest = 1e9;
+    for (const auto& t : s.mesh.triangles)
+        for (int k = 0; k < 3; ++k)
+            shortest = std::min(shortest, double(glm::length(s.mesh.positions[t[k]] - s.mesh.positions[t[(k + 1) % 3]])));
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+    for (std::size_t v = 0; v < s.mesh.positions.size(); ++v) {
+        const glm::dvec3 p(s.mesh.positions[v]);
+        glm::dvec3 offset(jitter(rng), jitter(rng), jitter(rng));
+        offset -= glm::dot(offset, p) * p;  // tangential
+        if (glm::length(offset) > 1.0) offset = glm::normalize(offset);
+        const glm::dvec3 q = glm::normalize(p + 0.25 * shortest * offset);
+        s.mesh.positions[v] = glm::vec3(q);
+        s.mesh.normals[v] = glm::vec3(q);
+    }
+    return s;
+}
+
 Surface ellipsoid(int segments, int rings, glm::dvec3 e) {
     Surface s;
     s.name = "ellipsoid " + dims(segments, rings);
@@ -198,7 +252,9 @@ Surface cone(int segments) {
         const double phi = 2.0 * kPi * j / segments;
         addVertex(s.mesh, radius * glm::dvec3(std::cos(phi), std::sin(phi), 0.0), sideNormal(phi));
     }
-    for (int j = 0; j < segments; ++j)  // one apex per side face, normal at the face's middle
+    // The apex is a crease: one apex vertex per side face, with the side's normal at the face's
+    // middle direction (a single apex vertex would need one normal for every direction).
+    for (int j = 0; j < segments; ++j)
         addVertex(s.mesh, {0.0, 0.0, height}, sideNormal(2.0 * kPi * (j + 0.5) / segments));
     auto rim = [&](int j) { return static_cast<std::uint32_t>(j % segments); };
     for (int j = 0; j < segments; ++j) {

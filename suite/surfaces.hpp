@@ -31,14 +31,21 @@ Surface uvSphere(int segments, int rings);
 Surface icosphere(int level);
 /// Torus around the z axis, major radius R, minor radius r (48 x 12, R 1, r 0.35: the paper's).
 Surface torus(int segments, int sides, double R = 1.0, double r = 0.35);
+/// An irregular torus: the grid's vertices jittered by up to 25% of a step in both parameters
+/// and each quad split along a random diagonal (seeded), so that valences and shapes vary.
+Surface irregularTorus(int segments, int sides, std::uint64_t seed, double R = 1.0, double r = 0.35);
+/// Icosphere whose vertices are moved along the sphere by up to 25% of an edge (seeded).
+Surface jitteredIcosphere(int level, std::uint64_t seed);
 /// Ellipsoid with semi-axes (a, b, c), UV-parametrized like uvSphere. Truth: the closest point by
 /// the 1-D root of Eberly ("Distance from a point to an ellipse, an ellipsoid, or a
 /// hyperellipsoid", Geometric Tools, 2013), solved by bisection.
 Surface ellipsoid(int segments, int rings, glm::dvec3 semiAxes = {1.0, 0.6, 0.35});
 /// Open cylinder of radius 1 around the z axis, height 2, `segments` around, `stacks` along.
 Surface cylinder(int segments, int stacks);
-/// Cone of base radius 1, height 2, apex up; the apex is split per face and the base is a fan,
-/// so apex and rim are creases (32 segments: the paper's Cone, 62 triangles). Smooth part: the side.
+/// Cone of base radius 1, height 2, apex up, with a fan-triangulated base (32 segments: the
+/// paper's Cone, 62 triangles). Apex and rim are creases: the apex is one vertex per side face
+/// (so side faces share only rim vertices) and the rim is hard at the crease angle (60 degrees).
+/// Smooth part: the side, sampled alone.
 Surface cone(int segments);
 /// Regular planar lattice in z = 0 with `n` x `n` unit squares, each split along the same
 /// diagonal. Truth: +z.

@@ -55,7 +55,7 @@ Prepared prepare(Mesh mesh, const std::function<glm::dvec3(const glm::dvec3&)>& 
     p.fans.normal.resize(p.fans.count());
     for (std::size_t fan = 0; fan < p.fans.count(); ++fan)
         p.fans.normal[fan] = field(glm::dvec3(p.mesh.positions[p.fans.vertexOfFan[fan]]));
-    p.details = computeEdgeDetails(p.mesh.positions, p.mesh.triangles, p.fans, geometry);
+    p.details = computeEdgeDetails(p.mesh.positions, p.mesh.triangles, p.fans, geometry, false);
     return p;
 }
 

@@ -15,7 +15,7 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline};
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
 
 glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
     const auto& t = mesh.triangles[f];

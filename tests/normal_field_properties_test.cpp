@@ -143,7 +143,7 @@ TEST_CASE("Every method: finite unit normals in the closed triangle and 1e-6 out
                               glm::vec2(-e, -e), glm::vec2(1.0f + e, -e), glm::vec2(-e, 1.0f + e)})
         points.push_back(outside);
     for (const auto& surface : propertySurfaces())
-        for (auto method : {Method::Flat, Method::Phong, Method::BSpline})
+        for (auto method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN})
             for (bool supplied : {true, false}) {
                 INFO(surface.name << ", method " << int(method) << (supplied ? ", supplied" : ", computed"));
                 const auto field = NormalField::build(supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals(),
@@ -153,4 +153,26 @@ TEST_CASE("Every method: finite unit normals in the closed triangle and 1e-6 out
                     for (const glm::vec2 at : points) allUnit = allUnit && test::isUnit(field.evaluateNormal(f, at));
                 CHECK(allUnit);
             }
+}
+
+TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex normals", "[pn][phong][properties]") {
+    for (const auto& surface : propertySurfaces())
+        for (Method method : {Method::Phong, Method::PN}) {
+            INFO(surface.name << ", method " << int(method));
+            const auto field = NormalField::build(surface.mesh.view(), {method, {}, surface.creaseAngleDegrees});
+            double jump = 0.0, atVertex = 0.0;
+            for (const auto& e : test::sharedEdges(surface.mesh)) {
+                if (!isSmooth(surface.mesh, e, surface.creaseAngleDegrees)) continue;
+                for (float t = 0.0f; t <= 1.0f; t += 0.0625f)
+                    jump = std::max(jump, degreesBetween(
+                        field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t)),
+                        field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t))));
+            }
+            for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+                for (int k = 0; k < 3; ++k)
+                    atVertex = std::max(atVertex, degreesBetween(field.evaluateNormal(f, test::cornerBarycentric(k)),
+                                                                 surface.mesh.normals[surface.mesh.triangles[f][k]]));
+            CHECK(jump <= 1e-4);
+            CHECK(atVertex <= 1e-4);
+        }
 }

@@ -24,6 +24,7 @@ enum class Method : std::uint8_t {
     Flat,     ///< the face's geometric normal: faceted
     Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
     BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
+    PN,       ///< quadratic normals of curved PN triangles (Vlachos et al. 2001), a baseline
 };
 
 /// How computed vertex normals weight the normals of the faces around a vertex. Ignored when the

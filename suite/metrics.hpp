@@ -1,0 +1,64 @@
+#pragma once
+// The suite's metrics (../shared/design/normal-fields.md, section 2): angular error against the
+// closest-point truth, continuity, vertex spread and cross-edge kink.
+
+#include "surfaces.hpp"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace bsnormal::suite {
+
+/// A shading query: face, barycentric (u, v) as NormalField takes them, and the point they name.
+struct Hit {
+    std::uint32_t face;
+    glm::vec2 barycentric;
+    glm::dvec3 point;
+};
+
+/// Normal at a hit: a NormalField, or any other method under test.
+using Evaluator = std::function<glm::vec3(std::uint32_t face, glm::vec2 barycentric)>;
+
+/// `count` hits uniformly distributed by area over `faces` (all faces when empty), from `seed`.
+std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
+                            std::uint64_t seed);
+
+struct ErrorStats {
+    double mean = 0.0, p95 = 0.0, max = 0.0;  // degrees
+};
+
+/// Angle between the evaluated normal and the truth at each hit.
+ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate,
+                        const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+
+/// The mesh's smooth edges as the metrics see them: two faces with opposite directions, both in
+/// `faces` (all when empty), dihedral angle at most `creaseDegrees`.
+struct EdgeSides {
+    std::uint32_t face[2];
+    int from[2], to[2];  // corner indices of the edge's first and second vertex in each face
+};
+std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees);
+
+/// Largest angle (degrees) between the two faces' normals at the same point of a smooth edge.
+double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
+
+/// Largest angle (degrees) between the normals the faces around a vertex give at that vertex,
+/// over vertices all of whose edges are smooth.
+double vertexSpread(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
+
+/// Mean over smooth edges of |dn/dw_1 + dn/dw_2| (radians per unit length): w_s is the unit
+/// vector in face s's plane perpendicular to the edge, pointing into the face; a field with a
+/// continuous derivative across the edge gives 0. Second-order one-sided differences just inside
+/// each face, at three points along the edge.
+double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
+
+/// The same kink measured on the truth itself (the closest-point normal of the flat mesh's points).
+double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges,
+                     const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+
+}  // namespace bsnormal::suite
