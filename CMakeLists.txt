@@ -28,6 +28,8 @@ add_library(bsnormal
     src/creases.cpp
     src/vertex_normals.cpp
     src/edge_stencils.cpp
+    src/face_records.cpp
+    src/kernels.cpp
     src/normal_field.cpp)
 add_library(bsnormal::bsnormal ALIAS bsnormal)
 target_compile_features(bsnormal PUBLIC cxx_std_20)

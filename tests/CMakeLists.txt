@@ -16,7 +16,8 @@ if(NOT BUILD_SHARED_LIBS)
     add_executable(bsnormal_internal_tests
         main.cpp
         topology_test.cpp
-        edge_stencils_test.cpp)
+        edge_stencils_test.cpp
+        evaluate_kernels_test.cpp)
     target_include_directories(bsnormal_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2)
     catch_discover_tests(bsnormal_internal_tests)

@@ -26,7 +26,9 @@ TEST_CASE("Invariance: rotating the mesh rotates the normals", "[invariance]") {
                 for (const glm::vec2 at : test::closedTriangleGrid(4))
                     worst = std::max(worst, degreesBetween(rotation * glm::dvec3(a.evaluateNormal(f, at)),
                                                            b.evaluateNormal(f, at)));
-            CHECK(worst <= 1e-3);
+            // Rotated components quantize differently: PN's snorm16 mid-edge normals and the
+            // B-spline's 8-bit skews move results by up to about 1e-3 degrees (docs/method.md, 7).
+            CHECK(worst <= 3e-3);
         }
 }
 

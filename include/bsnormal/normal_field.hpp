@@ -18,6 +18,11 @@
 
 namespace bsnormal {
 
+namespace detail {
+struct FieldStorage;  // the records: src/field_storage.hpp
+struct Kernels;       // the evaluation of each method: src/kernels.cpp
+}
+
 /// How the normal inside a face is computed. Chosen at build time; the field stores only what
 /// the chosen method reads.
 enum class Method : std::uint8_t {
@@ -69,7 +74,9 @@ public:
     ///
     /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
     /// to the vertex normal at each vertex and, across smooth edges, continuous between faces.
-    glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept;
+    glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
+        return kernel_(*this, face, barycentric);  // the build's method, without a switch per hit
+    }
 
     std::size_t faceCount() const noexcept;
     /// Heap bytes held by the field (its records and normal tables), excluding sizeof(*this).
@@ -85,8 +92,20 @@ public:
     ~NormalField();
 
 private:
-    struct Storage;  // method-specific records: src/field_storage.hpp
-    std::unique_ptr<Storage> storage_;
+    using Kernel = glm::vec3 (*)(const NormalField&, std::uint32_t, glm::vec2) noexcept;
+    friend struct detail::Kernels;
+
+    explicit NormalField(std::unique_ptr<detail::FieldStorage> storage) noexcept;
+    void bind() noexcept;
+
+    std::unique_ptr<detail::FieldStorage> storage_;
+    // Copied out of storage_ by bind() so that an evaluation follows no pointer through it.
+    const void* faces_ = nullptr;
+    const void* normals_ = nullptr;
+    float midScale_ = 0.0f, skewScale_ = 0.0f;
+    std::uint32_t faceCount_ = 0;
+    Method method_ = Method::Flat;
+    Kernel kernel_;  // set by bind()
 };
 
 }  // namespace bsnormal

@@ -1,0 +1,27 @@
+#pragma once
+// Meshes and hit lists shared by the benchmarks, built once per size and cached.
+
+#include <bsnormal/bsnormal.hpp>
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace bsnormal::bench {
+
+struct Hit {
+    std::uint32_t face;
+    glm::vec2 barycentric;
+};
+
+/// A torus with about `faces` triangles (an s x s/2 grid: R = 1, r = 0.35), cached.
+const Mesh& torusWithFaces(std::size_t faces);
+
+/// `count` hits uniformly spread over the faces (random order), seeded.
+std::vector<Hit> randomHits(std::size_t faceCount, std::size_t count);
+/// The same hits sorted by face, as a screen-space sweep over a mesh meets them: consecutive hits
+/// share faces and neighbouring records (compute-bound).
+std::vector<Hit> coherentHits(std::size_t faceCount, std::size_t count);
+
+}  // namespace bsnormal::bench

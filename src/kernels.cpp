@@ -1,0 +1,214 @@
+#include "kernels.hpp"
+
+#include "evaluate.hpp"
+
+#include <cassert>
+#include <bit>
+#include <cstring>
+
+#if BSNORMAL_SSE2 && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define BSNORMAL_AVX2 1
+#endif
+
+namespace bsnormal::detail {
+namespace {
+
+using Kernel = Kernels::Kernel;
+
+glm::vec3 emptyKernel(const NormalField&, std::uint32_t, glm::vec2) noexcept { return {0.0f, 0.0f, 1.0f}; }
+
+glm::vec3 flatKernel(const NormalField& f, std::uint32_t face, glm::vec2) noexcept {
+    assert(face < Kernels::faceCount(f));
+    return static_cast<const glm::vec3*>(Kernels::normals(f))[face];
+}
+
+glm::vec3 phongKernel(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    return evaluatePhong(static_cast<const PhongFace*>(Kernels::faces(f))[face],
+                         static_cast<const glm::vec4*>(Kernels::normals(f)), Kernels::storage(f), face,
+                         weightsOf(uv.x, uv.y));
+}
+
+glm::vec3 pnKernel(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    return evaluatePN(static_cast<const PNFace*>(Kernels::faces(f))[face], Kernels::storage(f), face,
+                      weightsOf(uv.x, uv.y));
+}
+
+glm::vec3 bsplineKernel(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    return evaluateBSpline(static_cast<const BSplineFace*>(Kernels::faces(f))[face], Kernels::midScale(f),
+                           Kernels::skewScale(f), Kernels::storage(f), face, weightsOf(uv.x, uv.y));
+}
+
+// Plain C++ (what runs where there is no SSE2; on x86-64 the reference the tests compare with).
+glm::vec3 phongKernelScalar(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    return evaluatePhongScalar(static_cast<const PhongFace*>(Kernels::faces(f))[face],
+                               static_cast<const glm::vec4*>(Kernels::normals(f)), Kernels::storage(f), face,
+                               weightsOf(uv.x, uv.y));
+}
+glm::vec3 pnKernelScalar(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    return evaluatePNScalar(static_cast<const PNFace*>(Kernels::faces(f))[face], Kernels::storage(f), face,
+                            weightsOf(uv.x, uv.y));
+}
+glm::vec3 bsplineKernelScalar(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    return evaluateBSplineScalar(static_cast<const BSplineFace*>(Kernels::faces(f))[face], Kernels::midScale(f),
+                                 Kernels::skewScale(f), Kernels::storage(f), face, weightsOf(uv.x, uv.y));
+}
+
+#if BSNORMAL_AVX2
+// The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
+// multiply-adds). Everything here is intrinsics on registers: no inline function with external
+// linkage is instantiated with these instructions.
+#define BSNORMAL_TARGET __attribute__((target("avx2,fma")))
+
+BSNORMAL_TARGET inline __m128 int16x3Avx2(const std::int16_t* p) {
+    return _mm_cvtepi32_ps(_mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+}
+
+BSNORMAL_TARGET inline __m128 int8x3Avx2(const std::int8_t* p) {
+    std::int32_t bytes;
+    std::memcpy(&bytes, p, 4);  // the fourth byte is the next triple's (or the flags): junk lane
+    return _mm_cvtepi32_ps(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(bytes)));
+}
+
+// Lane by lane: GCC turns this into shuffles, where a store and reload would need a frame.
+BSNORMAL_TARGET inline glm::vec3 toVec3Avx2(__m128 v) { return {v[0], v[1], v[2]}; }
+
+template <int lane>
+BSNORMAL_TARGET inline __m128 broadcastAvx2(__m128 v) {
+    return _mm_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+BSNORMAL_TARGET inline glm::vec3 normalizedAvx2(__m128 n) {
+    return toVec3Avx2(_mm_div_ps(n, _mm_sqrt_ps(_mm_dp_ps(n, n, 0x7f))));
+}
+
+// Kept out of line so that the fast path needs no stack frame.
+[[gnu::noinline, gnu::cold]] glm::vec3 clampedAvx2(float x, float y, float z, const NormalField& f,
+                                                   std::uint32_t face) noexcept {
+    return finishClamped({x, y, z}, Kernels::storage(f).clampNormal(face));
+}
+
+BSNORMAL_TARGET inline glm::vec3 clampedAvx2(__m128 n, const NormalField& f, std::uint32_t face) noexcept {
+    const glm::vec3 v = toVec3Avx2(n);
+    return clampedAvx2(v.x, v.y, v.z, f, face);
+}
+
+// The corner weights (a, b, c, 0) = (1 - u - v, u, v, 0) in one register, from (u, v) without a
+// trip through memory.
+BSNORMAL_TARGET inline __m128 cornerWeightsAvx2(glm::vec2 uv) {
+    const __m128 bc = _mm_castsi128_ps(_mm_cvtsi64_si128(std::bit_cast<long long>(uv)));  // (b, c, 0, 0)
+    const __m128 a = _mm_sub_ss(_mm_sub_ss(_mm_set_ss(1.0f), bc), _mm_movehdup_ps(bc));    // (a, ., ., .)
+    return _mm_move_ss(_mm_shuffle_ps(bc, bc, _MM_SHUFFLE(3, 1, 0, 3)), a);               // (a, b, c, 0)
+}
+
+BSNORMAL_TARGET inline void loadRecordNormalsAvx2(const float (&n)[3][3], __m128& n0, __m128& n1, __m128& n2) {
+    const float* p = &n[0][0];
+    n0 = _mm_loadu_ps(p);
+    n1 = _mm_loadu_ps(p + 3);
+    n2 = _mm_castsi128_ps(_mm_srli_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 5)), 4));
+}
+
+BSNORMAL_TARGET glm::vec3 bsplineKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    const BSplineFace& r = static_cast<const BSplineFace*>(Kernels::faces(f))[face];
+    // Edge weights for edges (0-1, 1-2, 2-0) at once: products (ab, bc, ca) and differences
+    // (b - a, c - b, a - c) of the corner weights and their rotation (b, c, a).
+    const __m128 w = cornerWeightsAvx2(uv);
+    const __m128 next = _mm_permute_ps(w, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 products = _mm_mul_ps(w, next);
+    const __m128 mids = _mm_mul_ps(products, _mm_set1_ps(Kernels::midScale(f)));
+    const __m128 skews = _mm_mul_ps(_mm_mul_ps(products, _mm_sub_ps(next, w)), _mm_set1_ps(Kernels::skewScale(f)));
+    __m128 n0, n1, n2;
+    loadRecordNormalsAvx2(r.normal, n0, n1, n2);
+    // Three independent sums (Phong, quadratic, cubic): a chain of nine dependent FMAs would make
+    // the kernel latency-bound.
+    __m128 phong = _mm_mul_ps(broadcastAvx2<0>(w), n0);
+    __m128 quadratic = _mm_mul_ps(broadcastAvx2<0>(mids), int16x3Avx2(r.mid[0]));
+    __m128 cubic = _mm_mul_ps(broadcastAvx2<0>(skews), int8x3Avx2(r.skew[0]));
+    phong = _mm_fmadd_ps(broadcastAvx2<1>(w), n1, phong);
+    quadratic = _mm_fmadd_ps(broadcastAvx2<1>(mids), int16x3Avx2(r.mid[1]), quadratic);
+    cubic = _mm_fmadd_ps(broadcastAvx2<1>(skews), int8x3Avx2(r.skew[1]), cubic);
+    phong = _mm_fmadd_ps(broadcastAvx2<2>(w), n2, phong);
+    quadratic = _mm_fmadd_ps(broadcastAvx2<2>(mids), int16x3Avx2(r.mid[2]), quadratic);
+    cubic = _mm_fmadd_ps(broadcastAvx2<2>(skews), int8x3Avx2(r.skew[2]), cubic);
+    const __m128 n = _mm_add_ps(phong, _mm_add_ps(quadratic, cubic));
+    if (r.flags & kClampFlag) [[unlikely]]
+        return clampedAvx2(n, f, face);
+    return normalizedAvx2(n);
+}
+
+BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    const PNFace& r = static_cast<const PNFace*>(Kernels::faces(f))[face];
+    const float b = uv.x, c = uv.y, a = 1.0f - b - c;
+    const float m = 2.0f / 32767.0f;
+    __m128 n0, n1, n2;
+    loadRecordNormalsAvx2(r.normal, n0, n1, n2);
+    __m128 n = _mm_mul_ps(_mm_set1_ps(a * a), n0);
+    n = _mm_fmadd_ps(_mm_set1_ps(b * b), n1, n);
+    n = _mm_fmadd_ps(_mm_set1_ps(c * c), n2, n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * a * b), int16x3Avx2(r.mid[0]), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * b * c), int16x3Avx2(r.mid[1]), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * c * a), int16x3Avx2(r.mid[2]), n);
+    if (r.flags & kClampFlag) [[unlikely]]
+        return clampedAvx2(n, f, face);
+    return normalizedAvx2(n);
+}
+
+BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < Kernels::faceCount(f));
+    const PhongFace& r = static_cast<const PhongFace*>(Kernels::faces(f))[face];
+    const auto* normals = static_cast<const glm::vec4*>(Kernels::normals(f));
+    const float b = uv.x, c = uv.y, a = 1.0f - b - c;
+    __m128 n = _mm_mul_ps(_mm_set1_ps(a), _mm_loadu_ps(&normals[r.normal[0] & kIndexMask].x));
+    n = _mm_fmadd_ps(_mm_set1_ps(b), _mm_loadu_ps(&normals[r.normal[1]].x), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(c), _mm_loadu_ps(&normals[r.normal[2]].x), n);
+    if (r.normal[0] & kClampBit) [[unlikely]]
+        return clampedAvx2(n, f, face);
+    return normalizedAvx2(n);
+}
+
+bool hasAvx2() noexcept {
+    static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return has;
+}
+#endif
+
+}  // namespace
+
+InstructionSet Kernels::best() noexcept {
+#if BSNORMAL_AVX2
+    if (hasAvx2()) return InstructionSet::Avx2;
+#endif
+#if BSNORMAL_SSE2
+    return InstructionSet::Sse2;
+#else
+    return InstructionSet::Scalar;
+#endif
+}
+
+Kernel Kernels::select(Method method, bool built, InstructionSet isa) noexcept {
+    if (!built) return &emptyKernel;
+    if (method == Method::Flat) return &flatKernel;
+#if BSNORMAL_AVX2
+    if (isa == InstructionSet::Avx2)
+        return method == Method::Phong ? &phongKernelAvx2 : method == Method::PN ? &pnKernelAvx2 : &bsplineKernelAvx2;
+#endif
+    if (isa == InstructionSet::Scalar)
+        return method == Method::Phong ? &phongKernelScalar : method == Method::PN ? &pnKernelScalar : &bsplineKernelScalar;
+    return method == Method::Phong ? &phongKernel : method == Method::PN ? &pnKernel : &bsplineKernel;
+}
+
+const char* Kernels::name(InstructionSet isa) noexcept {
+    switch (isa) {
+    case InstructionSet::Avx2: return "avx2+fma";
+    case InstructionSet::Sse2: return "sse2";
+    case InstructionSet::Scalar: return "scalar";
+    }
+    return "?";
+}
+
+}  // namespace bsnormal::detail
