@@ -10,11 +10,6 @@
 
 namespace bsnormal::bench {
 
-struct Hit {
-    std::uint32_t face;
-    glm::vec2 barycentric;
-};
-
 /// A torus with about `faces` triangles (an s x s/2 grid: R = 1, r = 0.35), cached.
 const Mesh& torusWithFaces(std::size_t faces);
 

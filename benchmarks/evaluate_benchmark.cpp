@@ -50,6 +50,23 @@ void BM_Evaluate(benchmark::State& state) {
     report(state, hits.size());
 }
 
+// evaluateNormals over the same hits: no call per hit.
+void BM_EvaluateBatch(benchmark::State& state) {
+    const auto method = static_cast<Method>(state.range(0));
+    const auto order = static_cast<Order>(state.range(1));
+    const Mesh& mesh = torusWithFaces(std::size_t(state.range(2)));
+    const NormalField field = NormalField::build(mesh.view(), {method});
+    const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
+    std::vector<glm::vec3> normals(hits.size());
+    for (auto _ : state) {
+        field.evaluateNormals(hits, normals);
+        benchmark::DoNotOptimize(normals.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["faces"] = double(field.faceCount());
+    report(state, hits.size());
+}
+
 // What a user writes without bsnormal: indexed vertex normals, blended and normalized inline.
 void BM_InlinePhong(benchmark::State& state) {
     const auto order = static_cast<Order>(state.range(1));
@@ -89,4 +106,5 @@ void evaluateSizes(benchmark::internal::Benchmark* b, bool library) {
 }  // namespace
 
 BENCHMARK(BM_Evaluate)->Apply([](auto* b) { evaluateSizes(b, true); });
+BENCHMARK(BM_EvaluateBatch)->Apply([](auto* b) { evaluateSizes(b, true); });
 BENCHMARK(BM_InlinePhong)->Apply([](auto* b) { evaluateSizes(b, false); });

@@ -67,10 +67,9 @@ BSNORMAL_TARGET inline __m128 int16x3Avx2(const std::int16_t* p) {
     return _mm_cvtepi32_ps(_mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
 }
 
+// The fourth byte read is the next triple's (or the flags): a junk lane.
 BSNORMAL_TARGET inline __m128 int8x3Avx2(const std::int8_t* p) {
-    std::int32_t bytes;
-    std::memcpy(&bytes, p, 4);  // the fourth byte is the next triple's (or the flags): junk lane
-    return _mm_cvtepi32_ps(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(bytes)));
+    return _mm_cvtepi32_ps(_mm_cvtepi8_epi32(_mm_loadu_si32(p)));
 }
 
 // Lane by lane: GCC turns this into shuffles, where a store and reload would need a frame.
@@ -171,6 +170,106 @@ BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const NormalField& f, std::uint32_t fa
     return normalizedAvx2(n);
 }
 
+// How far ahead evaluateMany prefetches the records of scattered hits.
+constexpr std::size_t kPrefetchDistance = 8;
+
+template <class Record>
+inline const void* recordOf(const NormalField& f, std::uint32_t face) {
+    return static_cast<const Record*>(Kernels::faces(f)) + face;
+}
+
+// Two records' three float normals, one hit per 128-bit half (see loadRecordNormalsAvx2).
+BSNORMAL_TARGET inline void loadRecordNormalsPair(const float (&a)[3][3], const float (&b)[3][3], __m256& n0,
+                                                  __m256& n1, __m256& n2) {
+    const float *p = &a[0][0], *q = &b[0][0];
+    n0 = _mm256_set_m128(_mm_loadu_ps(q), _mm_loadu_ps(p));
+    n1 = _mm256_set_m128(_mm_loadu_ps(q + 3), _mm_loadu_ps(p + 3));
+    const __m256i high = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q + 5)),
+                                          _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 5)));
+    n2 = _mm256_castsi256_ps(_mm256_srli_si256(high, 4));
+}
+
+BSNORMAL_TARGET inline __m256 int16x3Pair(const std::int16_t* p, const std::int16_t* q) {
+    return _mm256_cvtepi32_ps(_mm256_set_m128i(_mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))),
+                                               _mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)))));
+}
+
+BSNORMAL_TARGET inline __m256 int8x3Pair(const std::int8_t* p, const std::int8_t* q) {
+    return _mm256_cvtepi32_ps(_mm256_set_m128i(_mm_cvtepi8_epi32(_mm_loadu_si32(q)), _mm_cvtepi8_epi32(_mm_loadu_si32(p))));
+}
+
+// cornerWeightsAvx2 for two hits: (a, b, c, 0) per half.
+BSNORMAL_TARGET inline __m256 cornerWeightsPair(glm::vec2 first, glm::vec2 second) {
+    const __m256 bc = _mm256_castsi256_ps(_mm256_set_m128i(_mm_cvtsi64_si128(std::bit_cast<long long>(second)),
+                                                           _mm_cvtsi64_si128(std::bit_cast<long long>(first))));
+    const __m256 a = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), bc), _mm256_movehdup_ps(bc));  // lane 0
+    return _mm256_blend_ps(_mm256_permute_ps(bc, _MM_SHUFFLE(3, 1, 0, 3)), a, 0x11);
+}
+
+template <int lane>
+BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
+    return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
+    out[0] = toVec3Avx2(_mm256_castps256_ps128(v));
+    out[1] = toVec3Avx2(_mm256_extractf128_ps(v, 1));
+}
+
+// bsplineKernelAvx2 for two hits at once, one per 128-bit half: the same operations per lane,
+// hence the same bits, in about half the instructions per hit. `anyClamped`: whether the field
+// has faces on the clamping path at all (most have none, and skip the test).
+template <bool anyClamped>
+BSNORMAL_TARGET void bsplineManyAvx2(const NormalField& f, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const auto* records = static_cast<const BSplineFace*>(Kernels::faces(f));
+    const __m256 midScale = _mm256_set1_ps(Kernels::midScale(f)), skewScale = _mm256_set1_ps(Kernels::skewScale(f));
+    std::size_t i = 0;
+    for (; i + 1 < hits.size(); i += 2) {
+        if (i + kPrefetchDistance + 1 < hits.size()) {
+            _mm_prefetch(reinterpret_cast<const char*>(records + hits[i + kPrefetchDistance].face), _MM_HINT_T0);
+            _mm_prefetch(reinterpret_cast<const char*>(records + hits[i + kPrefetchDistance + 1].face), _MM_HINT_T0);
+        }
+        const BSplineFace& r = records[hits[i].face];
+        const BSplineFace& s = records[hits[i + 1].face];
+        if (anyClamped && ((r.flags | s.flags) & kClampFlag)) [[unlikely]] {
+            out[i] = bsplineKernelAvx2(f, hits[i].face, hits[i].barycentric);
+            out[i + 1] = bsplineKernelAvx2(f, hits[i + 1].face, hits[i + 1].barycentric);
+            continue;
+        }
+        const __m256 w = cornerWeightsPair(hits[i].barycentric, hits[i + 1].barycentric);
+        const __m256 next = _mm256_permute_ps(w, _MM_SHUFFLE(3, 0, 2, 1));
+        const __m256 products = _mm256_mul_ps(w, next);
+        const __m256 mids = _mm256_mul_ps(products, midScale);
+        const __m256 skews = _mm256_mul_ps(_mm256_mul_ps(products, _mm256_sub_ps(next, w)), skewScale);
+        __m256 n0, n1, n2;
+        loadRecordNormalsPair(r.normal, s.normal, n0, n1, n2);
+        __m256 phong = _mm256_mul_ps(broadcastPair<0>(w), n0);
+        __m256 quadratic = _mm256_mul_ps(broadcastPair<0>(mids), int16x3Pair(r.mid[0], s.mid[0]));
+        __m256 cubic = _mm256_mul_ps(broadcastPair<0>(skews), int8x3Pair(r.skew[0], s.skew[0]));
+        phong = _mm256_fmadd_ps(broadcastPair<1>(w), n1, phong);
+        quadratic = _mm256_fmadd_ps(broadcastPair<1>(mids), int16x3Pair(r.mid[1], s.mid[1]), quadratic);
+        cubic = _mm256_fmadd_ps(broadcastPair<1>(skews), int8x3Pair(r.skew[1], s.skew[1]), cubic);
+        phong = _mm256_fmadd_ps(broadcastPair<2>(w), n2, phong);
+        quadratic = _mm256_fmadd_ps(broadcastPair<2>(mids), int16x3Pair(r.mid[2], s.mid[2]), quadratic);
+        cubic = _mm256_fmadd_ps(broadcastPair<2>(skews), int8x3Pair(r.skew[2], s.skew[2]), cubic);
+        const __m256 n = _mm256_add_ps(phong, _mm256_add_ps(quadratic, cubic));
+        storePair(_mm256_div_ps(n, _mm256_sqrt_ps(_mm256_dp_ps(n, n, 0x7f))), out + i);
+    }
+    if (i < hits.size()) out[i] = bsplineKernelAvx2(f, hits[i].face, hits[i].barycentric);
+}
+
+BSNORMAL_TARGET void pnManyAvx2(const NormalField& f, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        if (i + kPrefetchDistance < hits.size())
+            _mm_prefetch(static_cast<const char*>(recordOf<PNFace>(f, hits[i + kPrefetchDistance].face)), _MM_HINT_T0);
+        out[i] = pnKernelAvx2(f, hits[i].face, hits[i].barycentric);
+    }
+}
+
+BSNORMAL_TARGET void phongManyAvx2(const NormalField& f, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    for (std::size_t i = 0; i < hits.size(); ++i) out[i] = phongKernelAvx2(f, hits[i].face, hits[i].barycentric);
+}
+
 bool hasAvx2() noexcept {
     static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     return has;
@@ -200,6 +299,25 @@ Kernel Kernels::select(Method method, bool built, InstructionSet isa) noexcept {
     if (isa == InstructionSet::Scalar)
         return method == Method::Phong ? &phongKernelScalar : method == Method::PN ? &pnKernelScalar : &bsplineKernelScalar;
     return method == Method::Phong ? &phongKernel : method == Method::PN ? &pnKernel : &bsplineKernel;
+}
+
+void Kernels::evaluateMany(const NormalField& f, std::span<const Hit> hits, std::span<glm::vec3> normals,
+                           InstructionSet isa) noexcept {
+    assert(hits.size() == normals.size());
+    const Method method = Kernels::method(f);
+#if BSNORMAL_AVX2
+    if (isa == InstructionSet::Avx2) {
+        if (method == Method::BSpline)
+            return storage(f).clampedFaces.empty() ? bsplineManyAvx2<false>(f, hits, normals.data())
+                                                   : bsplineManyAvx2<true>(f, hits, normals.data());
+        if (method == Method::PN) return pnManyAvx2(f, hits, normals.data());
+        if (method == Method::Phong) return phongManyAvx2(f, hits, normals.data());
+    }
+#endif
+    // The per-hit kernels, called through one pointer chosen here; the compiler can inline the
+    // direct calls below where it sees them.
+    const Kernel kernel = select(method, faceCount(f) > 0 || method != Method::Flat, isa);
+    for (std::size_t i = 0; i < hits.size(); ++i) normals[i] = kernel(f, hits[i].face, hits[i].barycentric);
 }
 
 const char* Kernels::name(InstructionSet isa) noexcept {

@@ -18,6 +18,10 @@ struct Kernels {
     static Kernel select(Method method, bool built, InstructionSet isa = best()) noexcept;
     static const char* name(InstructionSet isa) noexcept;
 
+    /// evaluateNormals: the same kernels in a loop, with prefetching for scattered hits.
+    static void evaluateMany(const NormalField& field, std::span<const Hit> hits, std::span<glm::vec3> normals,
+                             InstructionSet isa = best()) noexcept;
+
     // Access to NormalField's hot members for the kernels (they are friends of NormalField).
     static const void* faces(const NormalField& f) noexcept { return f.faces_; }
     static const void* normals(const NormalField& f) noexcept { return f.normals_; }
@@ -25,6 +29,7 @@ struct Kernels {
     static float skewScale(const NormalField& f) noexcept { return f.skewScale_; }
     static std::uint32_t faceCount(const NormalField& f) noexcept { return f.faceCount_; }
     static const FieldStorage& storage(const NormalField& f) noexcept { return *f.storage_; }
+    static Method method(const NormalField& f) noexcept { return f.method_; }
 };
 
 }  // namespace bsnormal::detail

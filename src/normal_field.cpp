@@ -78,6 +78,10 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
     return NormalField(std::move(storage));
 }
 
+void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept {
+    if (storage_) detail::Kernels::evaluateMany(*this, hits, normals);
+}
+
 std::size_t NormalField::faceCount() const noexcept { return faceCount_; }
 std::size_t NormalField::memoryBytes() const noexcept { return storage_ ? storage_->memoryBytes() : 0; }
 Method NormalField::method() const noexcept { return method_; }

@@ -8,6 +8,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <random>
+
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
 
@@ -175,4 +178,35 @@ TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex 
             CHECK(jump <= 1e-4);
             CHECK(atVertex <= 1e-4);
         }
+}
+
+TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit, in any order", "[batch]") {
+    suite::Surface sphere = suite::uvSphere(16, 8);
+    std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);  // a clamped face
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (const Mesh& mesh : {sphere.mesh, suite::torus(48, 12).mesh})
+        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN})
+            for (bool supplied : {true, false}) {
+                INFO("method " << int(method) << (supplied ? ", supplied" : ""));
+                const auto field = NormalField::build(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
+                std::uniform_int_distribution<std::uint32_t> face(0, std::uint32_t(field.faceCount() - 1));
+                std::vector<Hit> hits(1001);  // odd: the pairwise kernels have a tail
+                for (Hit& h : hits) {
+                    float u = unit(rng), v = unit(rng);
+                    if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+                    h = {face(rng), {u, v}};
+                }
+                for (bool sorted : {false, true}) {
+                    if (sorted) std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.face < b.face; });
+                    std::vector<glm::vec3> normals(hits.size());
+                    field.evaluateNormals(hits, normals);
+                    std::size_t differing = 0;
+                    for (std::size_t i = 0; i < hits.size(); ++i)
+                        if (normals[i] != field.evaluateNormal(hits[i].face, hits[i].barycentric)) ++differing;
+                    CHECK(differing == 0);
+                }
+            }
+    const NormalField empty;
+    empty.evaluateNormals({}, {});  // an empty batch on an empty field is fine
 }

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 
 namespace bsnormal {
 
@@ -50,6 +51,12 @@ struct Options {
     float creaseAngleDegrees = 180.0f;
 };
 
+/// One shading query for NormalField::evaluateNormals: the same arguments as evaluateNormal.
+struct Hit {
+    std::uint32_t face;      ///< index into MeshView::triangles, < faceCount()
+    glm::vec2 barycentric;   ///< (u, v): weights of the face's second and third vertex
+};
+
 /// An immutable normal field over one mesh. Build once (allocates, may throw), then evaluate from
 /// any number of threads (const, noexcept, allocation-free). Copies share nothing mutable.
 class BSNORMAL_API NormalField {
@@ -77,6 +84,11 @@ public:
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
         return kernel_(*this, face, barycentric);  // the build's method, without a switch per hit
     }
+
+    /// evaluateNormal for many hits at once: normals[i] = evaluateNormal(hits[i].face,
+    /// hits[i].barycentric), bit for bit, without a call per hit. Precondition: the spans have the
+    /// same size (asserted in debug builds). Hits in any order; sorted by face is fastest.
+    void evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept;
 
     std::size_t faceCount() const noexcept;
     /// Heap bytes held by the field (its records and normal tables), excluding sizeof(*this).
