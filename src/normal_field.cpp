@@ -14,6 +14,8 @@
 #include "vertex_normals.hpp"
 
 #include <algorithm>
+
+#include <glm/geometric.hpp>
 #include <cassert>
 #include <numbers>
 
@@ -80,6 +82,41 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
 
 void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept {
     if (storage_) detail::Kernels::evaluateMany(*this, hits, normals);
+}
+
+glm::vec3 NormalField::vertexNormal(std::uint32_t face, int corner) const noexcept {
+    assert(face < faceCount_ && corner >= 0 && corner < 3);
+    switch (method_) {
+    case Method::Flat:
+        return static_cast<const glm::vec3*>(normals_)[face];
+    case Method::Phong: {
+        const auto& r = static_cast<const detail::PhongFace*>(faces_)[face];
+        return glm::vec3(static_cast<const glm::vec4*>(normals_)[r.normal[corner] & detail::kIndexMask]);
+    }
+    case Method::PN: {
+        const auto& n = static_cast<const detail::PNFace*>(faces_)[face].normal[corner];
+        return {n[0], n[1], n[2]};
+    }
+    case Method::BSpline: {
+        const auto& n = static_cast<const detail::BSplineFace*>(faces_)[face].normal[corner];
+        return {n[0], n[1], n[2]};
+    }
+    }
+    return {0.0f, 0.0f, 1.0f};
+}
+
+glm::vec3 NormalField::shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0,
+                                       const glm::vec3& p1, const glm::vec3& p2) const noexcept {
+    const float w[3] = {1.0f - barycentric.x - barycentric.y, barycentric.x, barycentric.y};
+    const glm::vec3 corners[3] = {p0, p1, p2};
+    const glm::vec3 p = w[0] * p0 + w[1] * p1 + w[2] * p2;
+    glm::vec3 offset(0.0f);
+    // Each vertex's tangent plane lifts p where p lies below it; the lifts are blended.
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec3 n = vertexNormal(face, k);
+        offset += w[k] * std::max(0.0f, glm::dot(corners[k] - p, n)) * n;
+    }
+    return p + offset;
 }
 
 std::size_t NormalField::faceCount() const noexcept { return faceCount_; }

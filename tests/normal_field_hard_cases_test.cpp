@@ -191,3 +191,36 @@ TEST_CASE("Hard cases: 1e5 seeded random hits per mesh are finite and unit", "[h
             CHECK(bad == 0);
         }
 }
+
+TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below the face", "[shadow terminator]") {
+    const suite::Surface sphere = suite::uvSphere(16, 8);
+    for (Method method : kMethods) {
+        INFO("method " << int(method));
+        const auto field = NormalField::build(sphere.mesh.view(), {method});
+        double closer = 0.0, total = 0.0;
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+            const auto& t = sphere.mesh.triangles[f];
+            const glm::vec3 p0 = sphere.mesh.positions[t[0]], p1 = sphere.mesh.positions[t[1]], p2 = sphere.mesh.positions[t[2]];
+            const glm::dvec3 ng = faceNormal(sphere.mesh, f);
+            for (int k = 0; k < 3; ++k) {
+                // At a vertex there is nothing to lift.
+                const glm::vec3 at = field.shadowRayOrigin(f, test::cornerBarycentric(k), p0, p1, p2);
+                CHECK(glm::length(at - sphere.mesh.positions[t[k]]) <= 1e-6f);
+                if (method != Method::Flat)
+                    CHECK(degreesBetween(field.vertexNormal(f, k), field.evaluateNormal(f, test::cornerBarycentric(k))) < 1e-4);
+            }
+            for (const glm::vec2 uv : test::closedTriangleGrid(4)) {
+                const glm::vec3 p = (1.0f - uv.x - uv.y) * p0 + uv.x * p1 + uv.y * p2;
+                const glm::vec3 lifted = field.shadowRayOrigin(f, uv, p0, p1, p2);
+                CHECK(glm::dot(glm::dvec3(lifted - p), ng) >= -1e-7);
+                if (method == Method::Flat) CHECK(glm::length(lifted - p) <= 1e-6f);
+                // Inside the face the flat point lies inside the sphere; the lift brings it closer.
+                if (uv.x > 0.0f && uv.y > 0.0f && uv.x + uv.y < 1.0f) {
+                    total += 1.0;
+                    if (std::abs(glm::length(lifted) - 1.0f) < std::abs(glm::length(p) - 1.0f)) closer += 1.0;
+                }
+            }
+        }
+        if (method != Method::Flat) CHECK(closer == total);
+    }
+}

@@ -90,6 +90,21 @@ public:
     /// same size (asserted in debug builds). Hits in any order; sorted by face is fastest.
     void evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept;
 
+    /// The unit vertex normal the field interpolates at `corner` (0, 1, 2) of `face`: the face
+    /// normal for Method::Flat. Precondition: face < faceCount(), corner < 3.
+    glm::vec3 vertexNormal(std::uint32_t face, int corner) const noexcept;
+
+    /// Where a shadow ray from a hit should start so that shading by the smooth normals does not
+    /// end in the jagged "shadow terminator" of the flat triangles (Hanika, "Hacking the Shadow
+    /// Terminator", Ray Tracing Gems II, 2021): the hit point moved onto the smooth surface that
+    /// the field's vertex normals imply, p' = p + sum_i w_i max(0, (P_i - p).n_i) n_i, with p the
+    /// point at `barycentric` and w_i its weights. `p0`, `p1`, `p2`: the face's vertex positions,
+    /// in the field's object space. The offset is never below the face, is zero at the vertices
+    /// and for Method::Flat, and grows with the curvature the normals imply (of the order of the
+    /// sag of the edges). Offset the origin a little further along the ray as usual.
+    glm::vec3 shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0, const glm::vec3& p1,
+                              const glm::vec3& p2) const noexcept;
+
     std::size_t faceCount() const noexcept;
     /// Heap bytes held by the field (its records and normal tables), excluding sizeof(*this).
     std::size_t memoryBytes() const noexcept;
