@@ -1,0 +1,52 @@
+// The suite's own tools: the ground truth and the subdivision baseline measure what they claim.
+
+#include "loop_subdivision.hpp"
+#include "metrics.hpp"
+#include "surfaces.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+using namespace bsnormal;
+
+TEST_CASE("Suite: vertices lie on their surfaces and the truth there is the exact normal", "[suite]") {
+    for (const auto& s : {suite::uvSphere(32, 16), suite::torus(24, 8), suite::ellipsoid(32, 16), suite::cylinder(24, 8),
+                          suite::irregularTorus(24, 8, 3), suite::jitteredIcosphere(2, 5)}) {
+        INFO(s.name);
+        double worst = 0.0;
+        for (std::size_t v = 0; v < s.mesh.positions.size(); ++v)
+            worst = std::max(worst, glm::length(s.trueNormal(glm::dvec3(s.mesh.positions[v])) - glm::dvec3(s.mesh.normals[v])));
+        CHECK(worst < 1e-5);
+    }
+}
+
+TEST_CASE("Suite: the ellipsoid's closest-point normal is perpendicular to the surface", "[suite]") {
+    const glm::dvec3 axes(1.0, 0.6, 0.35);
+    const suite::Surface e = suite::ellipsoid(8, 4, axes);
+    // A point pushed inwards along the true normal of a surface point has that point as its
+    // closest point (near the surface), so it gets the same normal back.
+    for (double theta = 0.3; theta < 3.0; theta += 0.4)
+        for (double phi = 0.0; phi < 6.2; phi += 0.5) {
+            const glm::dvec3 x = axes * glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            const glm::dvec3 n = glm::normalize(x / (axes * axes));
+            CHECK(glm::length(e.trueNormal(x - 0.01 * n) - n) < 1e-9);
+        }
+}
+
+TEST_CASE("Suite: Loop subdivision quadruples the faces and keeps a closed torus closed", "[suite]") {
+    const suite::Surface torus = suite::torus(24, 8);
+    const suite::Subdivided once = suite::loopSubdivide(torus.mesh, 1);
+    CHECK(once.droppedFaces == 0);
+    CHECK(once.mesh.triangles.size() == 4 * torus.mesh.triangles.size());
+    CHECK(suite::smoothEdges(once.mesh, {}, 180.0f).size() == 3 * once.mesh.triangles.size() / 2);
+}
+
+TEST_CASE("Suite: area-uniform hits lie on their faces", "[suite]") {
+    const suite::Surface torus = suite::torus(24, 8);
+    for (const suite::Hit& h : suite::sampleHits(torus.mesh, {}, 1000, 1)) {
+        CHECK(h.barycentric.x >= 0.0f);
+        CHECK(h.barycentric.y >= 0.0f);
+        CHECK(h.barycentric.x + h.barycentric.y <= 1.0f);
+    }
+}
