@@ -11,3 +11,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+# Smoke runs of the measuring tools (the full report: scripts/report.sh).
+"$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
+"$build/suite/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
+test "$(wc -l < "$build/report-smoke.csv")" -gt 300

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs bsnormal's build and test dependencies from Debian 12's archive (skips what is there).
 set -euo pipefail
-packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev)
+packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,6 +5,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
+#include <algorithm>
 #include <vector>
 
 namespace bsnormal::suite {
@@ -20,7 +21,13 @@ Subdivided loopSubdivide(const Mesh& coarse, int iterations) {
         if (!mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]).is_valid()) ++result.droppedFaces;
     mesh.garbage_collection();
 
+    // LoopT's weight table covers valences below 50 unless told otherwise, and reads past its end
+    // for higher ones (a UV sphere's pole): size it for this mesh. Subdivision adds only vertices
+    // of valence 6 (4 on a boundary), so the coarse maximum is the maximum.
+    std::size_t maxValence = 6;
+    for (const auto v : mesh.vertices()) maxValence = std::max<std::size_t>(maxValence, mesh.valence(v));
     OpenMesh::Subdivider::Uniform::LoopT<TriMesh> loop;
+    loop.init_weights(maxValence + 1);
     loop.attach(mesh);
     loop(static_cast<std::size_t>(iterations));
     loop.detach();

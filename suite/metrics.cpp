@@ -108,11 +108,18 @@ std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> fac
     return hits;
 }
 
-ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate,
-                        const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
+std::vector<glm::dvec3> truthAt(std::span<const Hit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
+    std::vector<glm::dvec3> truths;
+    truths.reserve(hits.size());
+    for (const Hit& h : hits) truths.push_back(truth(h.point));
+    return truths;
+}
+
+ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths) {
     std::vector<double> errors;
     errors.reserve(hits.size());
-    for (const Hit& h : hits) errors.push_back(degreesBetween(glm::dvec3(evaluate(h.face, h.barycentric)), truth(h.point)));
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        errors.push_back(degreesBetween(glm::dvec3(evaluate(hits[i].face, hits[i].barycentric)), truths[i]));
     ErrorStats stats;
     if (errors.empty()) return stats;
     double sum = 0.0;

@@ -32,9 +32,11 @@ struct ErrorStats {
     double mean = 0.0, p95 = 0.0, max = 0.0;  // degrees
 };
 
-/// Angle between the evaluated normal and the truth at each hit.
-ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate,
-                        const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+/// The truth at each hit, computed once for all methods measured on the same hits.
+std::vector<glm::dvec3> truthAt(std::span<const Hit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+
+/// Angle between the evaluated normal and the truth at each hit (`truths` from truthAt).
+ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths);
 
 /// The mesh's smooth edges as the metrics see them: two faces with opposite directions, both in
 /// `faces` (all when empty), dihedral angle at most `creaseDegrees`.

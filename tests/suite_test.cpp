@@ -42,6 +42,14 @@ TEST_CASE("Suite: Loop subdivision quadruples the faces and keeps a closed torus
     CHECK(suite::smoothEdges(once.mesh, {}, 180.0f).size() == 3 * once.mesh.triangles.size() / 2);
 }
 
+TEST_CASE("Suite: Loop subdivision handles vertices of valence above 50", "[suite]") {
+    const suite::Surface sphere = suite::uvSphere(64, 32);  // poles of valence 64
+    const suite::Subdivided twice = suite::loopSubdivide(sphere.mesh, 2);
+    double worst = 0.0;
+    for (const glm::vec3& p : twice.mesh.positions) worst = std::max(worst, std::abs(double(glm::length(p)) - 1.0));
+    CHECK(worst < 0.05);  // Loop shrinks a sphere a little; garbage weights would not stay near it
+}
+
 TEST_CASE("Suite: area-uniform hits lie on their faces", "[suite]") {
     const suite::Surface torus = suite::torus(24, 8);
     for (const suite::Hit& h : suite::sampleHits(torus.mesh, {}, 1000, 1)) {
