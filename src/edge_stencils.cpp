@@ -289,8 +289,8 @@ std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
             const double along = glm::dot(d, ni + nj) / 2.0 + glm::dot(d, mid) / 4.0;
             mid -= 4.0 * weight * along * d;
         }
-        details[c].mid = mid;
-        details[c].skew = (forward ? 1.0 : -1.0) * (*di - *dj) / 12.0;
+        details[c].mid = glm::vec3(mid);
+        details[c].skew = glm::vec3((forward ? 1.0 : -1.0) * (*di - *dj) / 12.0);
     }
     return details;
 }

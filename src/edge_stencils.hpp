@@ -15,9 +15,11 @@ namespace bsnormal::detail {
 ///     ls * le * (mid + (le - ls) * skew).
 /// It vanishes on the face's other two edges, and both faces of a smooth edge get the same curve
 /// along it (their skews have opposite signs because they run the edge in opposite directions).
+/// Single precision: the records keep 16 and 8 bits of it (computed in double, stored in float to
+/// halve the largest temporary of a build).
 struct EdgeDetail {
-    glm::dvec3 mid{0.0};   ///< quadratic part: -(D_s + D_e) / 4
-    glm::dvec3 skew{0.0};  ///< cubic part: (D_s - D_e) / 12
+    glm::vec3 mid{0.0f};   ///< quadratic part: -(D_s + D_e) / 4
+    glm::vec3 skew{0.0f};  ///< cubic part: (D_s - D_e) / 12
 };
 
 /// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).

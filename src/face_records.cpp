@@ -102,8 +102,8 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
     double largestMid = 0.0, largestSkew = 0.0;
     for (const EdgeDetail& d : details)
         for (int i = 0; i < 3; ++i) {
-            largestMid = std::max(largestMid, std::abs(d.mid[i]));
-            largestSkew = std::max(largestSkew, std::abs(d.skew[i]));
+            largestMid = std::max(largestMid, std::abs(double(d.mid[i])));
+            largestSkew = std::max(largestSkew, std::abs(double(d.skew[i])));
         }
     storage.midScale = float(largestMid / 32767.0);
     storage.skewScale = float(largestSkew / 127.0);

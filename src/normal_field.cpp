@@ -50,7 +50,7 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
     storage->method = options.method;
     storage->faceCount = static_cast<std::uint32_t>(mesh.triangles.size());
 
-    const detail::EdgeTopology topology = detail::buildEdgeTopology(mesh.triangles, mesh.positions.size());
+    detail::EdgeTopology topology = detail::buildEdgeTopology(mesh.triangles, mesh.positions.size());
     detail::FaceGeometry geometry = detail::computeFaceGeometry(mesh.positions, mesh.triangles);
     detail::assignDegenerateNormals(geometry, mesh.triangles, topology);
     if (options.method == Method::Flat) {
@@ -60,6 +60,7 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
 
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
     detail::Fans fans = detail::findFans(mesh.triangles, topology, geometry, crease);
+    topology = {};  // everything after works on fans: free it before the largest temporaries
     detail::computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals);
     switch (options.method) {
     case Method::Phong:

@@ -1,5 +1,5 @@
-// The B-spline edge detail on its own, in double precision and on unnormalized fields: what it
-// reproduces exactly and where it vanishes.
+// The B-spline edge detail on its own, on unnormalized fields: what it reproduces exactly and
+// where it vanishes. Computed in double, stored in float: "exact" here means to float precision.
 
 #include "creases.hpp"
 #include "edge_stencils.hpp"
@@ -36,7 +36,7 @@ struct Prepared {
             n += w[k] * fans.normal[fans.fanOfCorner[3 * f + k]];
             const double ws = w[k], we = w[(k + 1) % 3];
             const EdgeDetail& d = details[3 * f + k];
-            n += ws * we * (d.mid + (we - ws) * d.skew);
+            n += ws * we * (glm::dvec3(d.mid) + (we - ws) * glm::dvec3(d.skew));
         }
         return n;
     }
@@ -94,7 +94,7 @@ TEST_CASE("Edge detail: any quadratic field on a regular planar lattice is repro
                 worst = std::max(worst, glm::length(p.evaluate(f, b, cc) - expected) / glm::length(expected));
             }
     }
-    CHECK(worst <= 1e-12);
+    CHECK(worst <= 1e-6);
 }
 
 TEST_CASE("Edge detail: a cubic field is reproduced exactly along every edge", "[stencils]") {
@@ -118,7 +118,7 @@ TEST_CASE("Edge detail: a cubic field is reproduced exactly along every edge", "
             worst = std::max(worst, glm::length(p.evaluate(face, t, 0.0) - f(p.point(face, t, 0.0))));
         }
     }
-    CHECK(worst <= 1e-12);
+    CHECK(worst <= 1e-6);
 }
 
 TEST_CASE("Edge detail: vanishes on spheres and cylinders with exact normals", "[stencils]") {
@@ -126,7 +126,8 @@ TEST_CASE("Edge detail: vanishes on spheres and cylinders with exact normals", "
         INFO(surface.name);
         const Prepared p = prepare(surface.mesh, surface.trueNormal);
         double largest = 0.0;
-        for (const EdgeDetail& d : p.details) largest = std::max({largest, glm::length(d.mid), glm::length(d.skew)});
+        for (const EdgeDetail& d : p.details)
+            largest = std::max({largest, double(glm::length(d.mid)), double(glm::length(d.skew))});
         CHECK(largest <= 1e-6);
     }
 }
@@ -140,11 +141,11 @@ TEST_CASE("Edge detail: the two faces of an edge store bit-identical curves", "[
         const bool forward0 = e.to[0] == (e.from[0] + 1) % 3, forward1 = e.to[1] == (e.from[1] + 1) % 3;
         const EdgeDetail& d0 = p.details[3 * e.face[0] + (forward0 ? e.from[0] : e.to[0])];
         const EdgeDetail& d1 = p.details[3 * e.face[1] + (forward1 ? e.from[1] : e.to[1])];
-        const double sign = forward0 == forward1 ? 1.0 : -1.0;
+        const float sign = forward0 == forward1 ? 1.0f : -1.0f;
         if (d0.mid != d1.mid || d0.skew != sign * d1.skew) ++differing;
     }
     double largestMid = 0.0;
-    for (const EdgeDetail& d : p.details) largestMid = std::max(largestMid, glm::length(d.mid));
+    for (const EdgeDetail& d : p.details) largestMid = std::max(largestMid, double(glm::length(d.mid)));
     CHECK(differing == 0);
     CHECK(largestMid > 1e-3);  // and the detail is not trivially zero on a torus
 }
