@@ -43,10 +43,12 @@ glm::dmat3 tangentProjector(const glm::dvec3& unitNormal) {
     return glm::dmat3(1.0) - glm::outerProduct(unitNormal, unitNormal);
 }
 
+// 20 bytes: a build holds about three per face. Single precision is enough: the records keep
+// the normals in float too.
 struct Neighbour {
     std::uint32_t vertex;
-    double angle;       // direction in the fan's plane, in [-pi, pi]; NaN when it has none
-    glm::dvec3 normal;  // the neighbour's normal as the fan's faces see it
+    float angle;       // direction in the fan's plane, in [-pi, pi]; NaN when it has none
+    glm::vec3 normal;  // the neighbour's normal as the fan's faces see it
 };
 
 // What the stencils need to know about one fan.
@@ -111,7 +113,7 @@ public:
                         ++distinct;
                     }
                 open = open || runEnd - it == 1;
-                neighbours_.push_back({it->vertex, 0.0, sum / double(distinct)});
+                neighbours_.push_back({it->vertex, 0.0f, glm::vec3(sum / double(distinct))});
                 it = runEnd;
             }
             const double length = glm::length(plane[fan]);
@@ -136,11 +138,11 @@ public:
         const Neighbour* last = first + angularCount_[fan];
         if (first == last) return nullptr;
         const Neighbour* at = std::lower_bound(first, last, target,
-                                               [](const Neighbour& n, double a) { return n.angle < a; });
+                                               [](const Neighbour& n, double a) { return double(n.angle) < a; });
         const Neighbour* best = nullptr;
         double bestTurn = kMaxTurn;
         for (const Neighbour* n : {at == last ? first : at, at == first ? last - 1 : at - 1}) {
-            double turn = std::abs(n->angle - target);
+            double turn = std::abs(double(n->angle) - target);
             turn = std::min(turn, 2.0 * std::numbers::pi - turn);
             if (turn <= bestTurn) {
                 best = n;
@@ -173,9 +175,9 @@ private:
             const glm::dvec3 dp = position(m.vertex) - p;
             const double w = 1.0 / glm::dot(dp, dp);
             moments += w * glm::outerProduct(dp, dp);
-            cross += w * glm::outerProduct(m.normal - n, dp);
+            cross += w * glm::outerProduct(glm::dvec3(m.normal) - n, dp);
             const double x = glm::dot(dp, stats.frame.t1), y = glm::dot(dp, stats.frame.t2);
-            m.angle = x * x + y * y > 1e-12 * glm::dot(dp, dp) ? std::atan2(y, x) : std::nan("");
+            m.angle = x * x + y * y > 1e-12 * glm::dot(dp, dp) ? float(std::atan2(y, x)) : std::nanf("");
         }
         const double trace = moments[0][0] + moments[1][1] + moments[2][2];
         const glm::dvec3 unit = glm::normalize(n);
@@ -198,7 +200,7 @@ private:
         for (std::uint32_t k = first; k < last; ++k) {
             const glm::dvec3 dp = position(neighbours_[k].vertex) - p;
             const double w = 1.0 / glm::dot(dp, dp);
-            const glm::dvec3 dn = project * (neighbours_[k].normal - n);
+            const glm::dvec3 dn = project * (glm::dvec3(neighbours_[k].normal) - n);
             const glm::dvec3 r = dn - stats.jacobian * dp;
             unexplained += w * glm::dot(r, r);
             total += w * glm::dot(dn, dn);
@@ -237,7 +239,7 @@ std::optional<glm::dvec3> secondDifference(const FanNeighbourhoods& hoods, std::
     const glm::dvec3 pk = hoods.position(k->vertex);
     const double sk = -glm::dot(pk - pa, d);  // k's distance behind a along the line
     if (!(sk >= kMinSpacingRatio * h && sk <= kMaxSpacingRatio * h)) return std::nullopt;
-    const glm::dvec3 nk = k->normal - hoods.stats(fanA).jacobian * (pk - (pa - sk * d));
+    const glm::dvec3 nk = glm::dvec3(k->normal) - hoods.stats(fanA).jacobian * (pk - (pa - sk * d));
     glm::dvec3 D = (2.0 * h * h / (sk + h)) * ((nk - na) / sk + (nb - na) / h);
 
     const glm::dvec3 unit = glm::normalize(na);
