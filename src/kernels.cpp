@@ -59,8 +59,9 @@ glm::vec3 bsplineKernelScalar(const NormalField& f, std::uint32_t face, glm::vec
 
 #if BSNORMAL_AVX2
 // The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
-// multiply-adds). Everything here is intrinsics on registers: no inline function with external
-// linkage is instantiated with these instructions.
+// multiply-adds). The target attribute stays on these functions: the SSE2 helpers of evaluate.hpp
+// they call are inlined into them (and re-encoded), and no function of external linkage is ever
+// compiled with AVX2, so nothing can leak these instructions to processors without them.
 #define BSNORMAL_TARGET __attribute__((target("avx2,fma")))
 
 BSNORMAL_TARGET inline __m128 int16x3Avx2(const std::int16_t* p) {
@@ -72,16 +73,13 @@ BSNORMAL_TARGET inline __m128 int8x3Avx2(const std::int8_t* p) {
     return _mm_cvtepi32_ps(_mm_cvtepi8_epi32(_mm_loadu_si32(p)));
 }
 
-// Lane by lane: GCC turns this into shuffles, where a store and reload would need a frame.
-BSNORMAL_TARGET inline glm::vec3 toVec3Avx2(__m128 v) { return {v[0], v[1], v[2]}; }
-
 template <int lane>
 BSNORMAL_TARGET inline __m128 broadcastAvx2(__m128 v) {
     return _mm_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
 }
 
 BSNORMAL_TARGET inline glm::vec3 normalizedAvx2(__m128 n) {
-    return toVec3Avx2(_mm_div_ps(n, _mm_sqrt_ps(_mm_dp_ps(n, n, 0x7f))));
+    return toVec3(_mm_div_ps(n, _mm_sqrt_ps(_mm_dp_ps(n, n, 0x7f))));
 }
 
 // Kept out of line so that the fast path needs no stack frame.
@@ -91,7 +89,7 @@ BSNORMAL_TARGET inline glm::vec3 normalizedAvx2(__m128 n) {
 }
 
 BSNORMAL_TARGET inline glm::vec3 clampedAvx2(__m128 n, const NormalField& f, std::uint32_t face) noexcept {
-    const glm::vec3 v = toVec3Avx2(n);
+    const glm::vec3 v = toVec3(n);
     return clampedAvx2(v.x, v.y, v.z, f, face);
 }
 
@@ -101,13 +99,6 @@ BSNORMAL_TARGET inline __m128 cornerWeightsAvx2(glm::vec2 uv) {
     const __m128 bc = _mm_castsi128_ps(_mm_cvtsi64_si128(std::bit_cast<long long>(uv)));  // (b, c, 0, 0)
     const __m128 a = _mm_sub_ss(_mm_sub_ss(_mm_set_ss(1.0f), bc), _mm_movehdup_ps(bc));    // (a, ., ., .)
     return _mm_move_ss(_mm_shuffle_ps(bc, bc, _MM_SHUFFLE(3, 1, 0, 3)), a);               // (a, b, c, 0)
-}
-
-BSNORMAL_TARGET inline void loadRecordNormalsAvx2(const float (&n)[3][3], __m128& n0, __m128& n1, __m128& n2) {
-    const float* p = &n[0][0];
-    n0 = _mm_loadu_ps(p);
-    n1 = _mm_loadu_ps(p + 3);
-    n2 = _mm_castsi128_ps(_mm_srli_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 5)), 4));
 }
 
 BSNORMAL_TARGET glm::vec3 bsplineKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
@@ -121,7 +112,7 @@ BSNORMAL_TARGET glm::vec3 bsplineKernelAvx2(const NormalField& f, std::uint32_t 
     const __m128 mids = _mm_mul_ps(products, _mm_set1_ps(Kernels::midScale(f)));
     const __m128 skews = _mm_mul_ps(_mm_mul_ps(products, _mm_sub_ps(next, w)), _mm_set1_ps(Kernels::skewScale(f)));
     __m128 n0, n1, n2;
-    loadRecordNormalsAvx2(r.normal, n0, n1, n2);
+    loadRecordNormals(r.normal, n0, n1, n2);
     // Three independent sums (Phong, quadratic, cubic): a chain of nine dependent FMAs would make
     // the kernel latency-bound.
     __m128 phong = _mm_mul_ps(broadcastAvx2<0>(w), n0);
@@ -145,7 +136,7 @@ BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const NormalField& f, std::uint32_t face,
     const float b = uv.x, c = uv.y, a = 1.0f - b - c;
     const float m = 2.0f / 32767.0f;
     __m128 n0, n1, n2;
-    loadRecordNormalsAvx2(r.normal, n0, n1, n2);
+    loadRecordNormals(r.normal, n0, n1, n2);
     __m128 n = _mm_mul_ps(_mm_set1_ps(a * a), n0);
     n = _mm_fmadd_ps(_mm_set1_ps(b * b), n1, n);
     n = _mm_fmadd_ps(_mm_set1_ps(c * c), n2, n);
@@ -178,7 +169,7 @@ inline const void* recordOf(const NormalField& f, std::uint32_t face) {
     return static_cast<const Record*>(Kernels::faces(f)) + face;
 }
 
-// Two records' three float normals, one hit per 128-bit half (see loadRecordNormalsAvx2).
+// Two records' three float normals, one hit per 128-bit half (see loadRecordNormals).
 BSNORMAL_TARGET inline void loadRecordNormalsPair(const float (&a)[3][3], const float (&b)[3][3], __m256& n0,
                                                   __m256& n1, __m256& n2) {
     const float *p = &a[0][0], *q = &b[0][0];
@@ -212,8 +203,8 @@ BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
 }
 
 BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
-    out[0] = toVec3Avx2(_mm256_castps256_ps128(v));
-    out[1] = toVec3Avx2(_mm256_extractf128_ps(v, 1));
+    out[0] = toVec3(_mm256_castps256_ps128(v));
+    out[1] = toVec3(_mm256_extractf128_ps(v, 1));
 }
 
 // bsplineKernelAvx2 for two hits at once, one per 128-bit half: the same operations per lane,
