@@ -173,6 +173,9 @@ private:
         for (std::uint32_t k = first; k < last; ++k) {
             Neighbour& m = neighbours_[k];
             const glm::dvec3 dp = position(m.vertex) - p;
+            m.angle = std::nanf("");
+            // A neighbour on the vertex itself (only in the fans of degenerate faces) says nothing.
+            if (glm::dot(dp, dp) == 0.0) continue;
             const double w = 1.0 / glm::dot(dp, dp);
             moments += w * glm::outerProduct(dp, dp);
             cross += w * glm::outerProduct(glm::dvec3(m.normal) - n, dp);
@@ -199,6 +202,7 @@ private:
         double unexplained = 0.0, total = 0.0;
         for (std::uint32_t k = first; k < last; ++k) {
             const glm::dvec3 dp = position(neighbours_[k].vertex) - p;
+            if (glm::dot(dp, dp) == 0.0) continue;
             const double w = 1.0 / glm::dot(dp, dp);
             const glm::dvec3 dn = project * (glm::dvec3(neighbours_[k].normal) - n);
             const glm::dvec3 r = dn - stats.jacobian * dp;
