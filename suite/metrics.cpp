@@ -132,9 +132,7 @@ ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, st
     return stats;
 }
 
-std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees) {
-    std::vector<bool> included(mesh.triangles.size(), faces.empty());
-    for (std::uint32_t f : faces) included[f] = true;
+std::vector<EdgeSides> sharedEdges(const Mesh& mesh) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, int>>> byEdge;
     for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
         for (int k = 0; k < 3; ++k) {
@@ -145,18 +143,26 @@ std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32
     for (const auto& [key, sides] : byEdge) {
         if (sides.size() != 2) continue;
         EdgeSides e{};
-        bool forward[2];
         for (int s = 0; s < 2; ++s) {
             const auto [f, k] = sides[s];
+            const bool forward = mesh.triangles[f][k] == key.first;
             e.face[s] = f;
-            forward[s] = mesh.triangles[f][k] == key.first;
-            e.from[s] = forward[s] ? k : (k + 1) % 3;
-            e.to[s] = forward[s] ? (k + 1) % 3 : k;
+            e.from[s] = forward ? k : (k + 1) % 3;
+            e.to[s] = forward ? (k + 1) % 3 : k;
         }
-        if (forward[0] == forward[1] || !included[e.face[0]] || !included[e.face[1]]) continue;
-        if (degreesBetween(faceNormal(mesh, e.face[0]), faceNormal(mesh, e.face[1])) > creaseDegrees) continue;
         edges.push_back(e);
     }
+    return edges;
+}
+
+std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees) {
+    std::vector<bool> included(mesh.triangles.size(), faces.empty());
+    for (std::uint32_t f : faces) included[f] = true;
+    std::vector<EdgeSides> edges;
+    for (const EdgeSides& e : sharedEdges(mesh))
+        if (e.consistent() && included[e.face[0]] && included[e.face[1]] &&
+            degreesBetween(faceNormal(mesh, e.face[0]), faceNormal(mesh, e.face[1])) <= creaseDegrees)
+            edges.push_back(e);
     return edges;
 }
 

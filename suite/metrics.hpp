@@ -38,12 +38,21 @@ std::vector<glm::dvec3> truthAt(std::span<const Hit> hits, const std::function<g
 /// Angle between the evaluated normal and the truth at each hit (`truths` from truthAt).
 ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths);
 
-/// The mesh's smooth edges as the metrics see them: two faces with opposite directions, both in
-/// `faces` (all when empty), dihedral angle at most `creaseDegrees`.
+/// An edge with exactly two faces, seen from each: the corner indices (0..2) of the edge's first
+/// and second vertex (the smaller and the larger index) in each face.
 struct EdgeSides {
     std::uint32_t face[2];
-    int from[2], to[2];  // corner indices of the edge's first and second vertex in each face
+    int from[2], to[2];
+
+    /// Whether the two faces run the edge in opposite directions (consistent winding).
+    bool consistent() const { return (to[0] == (from[0] + 1) % 3) != (to[1] == (from[1] + 1) % 3); }
 };
+
+/// Every edge with exactly two faces, in the order of its vertex pair.
+std::vector<EdgeSides> sharedEdges(const Mesh& mesh);
+
+/// The mesh's smooth edges as the metrics see them: shared edges with consistent winding, both
+/// faces in `faces` (all when empty), dihedral angle at most `creaseDegrees`.
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees);
 
 /// Largest angle (degrees) between the two faces' normals at the same point of a smooth edge.

@@ -4,6 +4,7 @@
 #include "creases.hpp"
 #include "edge_stencils.hpp"
 #include "face_geometry.hpp"
+#include "metrics.hpp"
 #include "surfaces.hpp"
 #include "test_support.hpp"
 #include "topology.hpp"
@@ -136,7 +137,7 @@ TEST_CASE("Edge detail: the two faces of an edge store bit-identical curves", "[
     const suite::Surface torus = suite::torus(24, 8);
     const Prepared p = prepare(torus.mesh, torus.trueNormal);
     std::size_t differing = 0;
-    for (const auto& e : test::sharedEdges(p.mesh)) {
+    for (const auto& e : suite::sharedEdges(p.mesh)) {
         // Corner index of each side's half-edge, and whether it runs the edge from `from` to `to`.
         const bool forward0 = e.to[0] == (e.from[0] + 1) % 3, forward1 = e.to[1] == (e.from[1] + 1) % 3;
         const EdgeDetail& d0 = p.details[3 * e.face[0] + (forward0 ? e.from[0] : e.to[0])];

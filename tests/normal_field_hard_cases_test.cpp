@@ -1,6 +1,7 @@
 // Hard cases: degenerate and broken geometry builds and evaluates to finite unit normals with the
 // documented fallbacks; extreme offsets and scales change nothing but rounding.
 
+#include "metrics.hpp"
 #include "surfaces.hpp"
 #include "test_support.hpp"
 
@@ -165,7 +166,7 @@ TEST_CASE("Hard cases: a 64-triangle fan around one vertex", "[hard cases]") {
     CHECK(allFiniteUnit(mesh.view()));
     const auto field = NormalField::build(mesh.view());
     for (std::uint32_t f = 0; f < 64; ++f) CHECK(degreesBetween(field.evaluateNormal(f, {0, 0}), {0, 0, 1}) < 1e-3);
-    for (const auto& e : test::sharedEdges(mesh))
+    for (const auto& e : suite::sharedEdges(mesh))
         for (float t = 0.0f; t <= 1.0f; t += 0.125f)
             CHECK(degreesBetween(field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t)),
                                  field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t))) <= 1e-4);

@@ -1,6 +1,7 @@
 // The five properties the B-spline field promises (docs/method.md, section 6), on the analytic
 // surfaces: interpolation, continuity, planar exactness, quadratic reproduction, finite unit results.
 
+#include "metrics.hpp"
 #include "surfaces.hpp"
 #include "test_support.hpp"
 
@@ -19,19 +20,6 @@ namespace {
 std::vector<suite::Surface> propertySurfaces() {
     return {suite::uvSphere(32, 16), suite::icosphere(1), suite::torus(48, 12), suite::planarLattice(6),
             suite::cube(2)};
-}
-
-// The dihedral angle test the library applies, recomputed here from the positions.
-bool isSmooth(const Mesh& mesh, const test::SharedEdge& e, float creaseDegrees) {
-    const bool forward0 = e.to[0] == (e.from[0] + 1) % 3, forward1 = e.to[1] == (e.from[1] + 1) % 3;
-    if (forward0 == forward1) return false;  // both faces run the edge the same way: inconsistent winding
-    glm::dvec3 n[2];
-    for (int s = 0; s < 2; ++s) {
-        const auto& t = mesh.triangles[e.face[s]];
-        const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
-        n[s] = glm::normalize(glm::cross(b - a, c - a));
-    }
-    return degreesBetween(n[0], n[1]) <= creaseDegrees;
 }
 
 const Options kBSpline{Method::BSpline, VertexWeighting::Angle, 180.0f};
@@ -77,8 +65,8 @@ TEST_CASE("BSpline: both faces of a smooth edge give the same normal along it", 
             const auto field = NormalField::build(view, {Method::BSpline, {}, surface.creaseAngleDegrees});
             double worst = 0.0;
             std::size_t checked = 0;
-            for (const auto& e : test::sharedEdges(surface.mesh)) {
-                if (!isSmooth(surface.mesh, e, surface.creaseAngleDegrees)) continue;
+            // The suite's smooth edges apply the library's rule, recomputed from the positions.
+            for (const auto& e : suite::smoothEdges(surface.mesh, {}, surface.creaseAngleDegrees)) {
                 ++checked;
                 for (float t = 0.0f; t <= 1.0f; t += 0.0625f) {
                     const glm::vec3 n0 = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
@@ -164,8 +152,7 @@ TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex 
             INFO(surface.name << ", method " << int(method));
             const auto field = NormalField::build(surface.mesh.view(), {method, {}, surface.creaseAngleDegrees});
             double jump = 0.0, atVertex = 0.0;
-            for (const auto& e : test::sharedEdges(surface.mesh)) {
-                if (!isSmooth(surface.mesh, e, surface.creaseAngleDegrees)) continue;
+            for (const auto& e : suite::smoothEdges(surface.mesh, {}, surface.creaseAngleDegrees)) {
                 for (float t = 0.0f; t <= 1.0f; t += 0.0625f)
                     jump = std::max(jump, degreesBetween(
                         field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t)),

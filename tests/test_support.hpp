@@ -10,9 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <numbers>
-#include <utility>
 #include <vector>
 
 namespace bsnormal::test {
@@ -33,37 +31,6 @@ inline glm::vec2 edgeBarycentric(int from, int to, float t) {
     w[from] = 1.0f - t;
     w[to] = t;
     return {w[1], w[2]};
-}
-
-/// A manifold edge shared by two faces: face and corner index of each side's start corner.
-struct SharedEdge {
-    std::uint32_t face[2];
-    int from[2], to[2];  // corner indices (0..2) of the edge's first vertex / second vertex
-};
-
-/// Every edge with exactly two faces, in the order of first appearance.
-inline std::vector<SharedEdge> sharedEdges(const Mesh& mesh) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, int>>> byEdge;
-    for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
-            byEdge[std::minmax(a, b)].emplace_back(f, k);
-        }
-    std::vector<SharedEdge> edges;
-    for (const auto& [key, sides] : byEdge) {
-        if (sides.size() != 2) continue;
-        SharedEdge e{};
-        for (int s = 0; s < 2; ++s) {
-            const auto [f, k] = sides[s];
-            e.face[s] = f;
-            // Orient both sides from key.first to key.second.
-            const bool forward = mesh.triangles[f][k] == key.first;
-            e.from[s] = forward ? k : (k + 1) % 3;
-            e.to[s] = forward ? (k + 1) % 3 : k;
-        }
-        edges.push_back(e);
-    }
-    return edges;
 }
 
 /// A regular grid of barycentrics over the closed triangle, vertices and edges included.
