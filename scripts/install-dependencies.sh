@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs bsnormal's build and test dependencies from Debian 12's archive (skips what is there).
 set -euo pipefail
-packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev)
+# libembree-dev (with libtbb-dev for its CMake config) and libstb-dev: the example ray tracer;
+# python3: the paper-table script (scripts/render-paper.sh).
+packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev libembree-dev libtbb-dev libstb-dev python3)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,155 @@
+#include "cli.hpp"
+
+#include "scene.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <string_view>
+
+namespace bsn_render {
+namespace {
+
+int parseInt(std::string_view flag, std::string_view text, int low, int high) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < low || value > high)
+        throw UsageError(std::string(flag) + ": expected a whole number in " + std::to_string(low) + ".." +
+                         std::to_string(high) + ", got '" + std::string(text) + "'");
+    return value;
+}
+
+std::vector<ShadingMethod> parseMethodList(std::string_view flag, std::string_view text) {
+    std::vector<ShadingMethod> methods;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        try {
+            methods.push_back(parseMethod(text.substr(start, comma - start)));
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string(flag) + ": " + e.what());
+        }
+        start = comma + 1;
+    }
+    return methods;
+}
+
+}  // namespace
+
+CommandLine parseCommandLine(int argc, const char* const* argv) {
+    CommandLine cli;
+    bool sourceGiven = false, methodGiven = false;
+    auto setSource = [&](std::string_view flag, CommandLine::Source source) {
+        if (sourceGiven) throw UsageError(std::string(flag) + ": give only one of --scene, --model and --mesh");
+        sourceGiven = true;
+        cli.source = source;
+    };
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view flag = argv[i];
+        auto value = [&]() -> std::string_view {
+            if (i + 1 >= argc) throw UsageError(std::string(flag) + ": missing its value");
+            return argv[++i];
+        };
+        if (flag == "--help" || flag == "-h") {
+            cli.help = true;
+        } else if (flag == "--print-default-scene") {
+            cli.printDefaultScene = true;
+        } else if (flag == "--scene") {
+            setSource(flag, CommandLine::Source::SceneFile);
+            cli.sceneFile = value();
+        } else if (flag == "--mesh") {
+            setSource(flag, CommandLine::Source::MeshFile);
+            cli.meshFile = value();
+        } else if (flag == "--model") {
+            setSource(flag, CommandLine::Source::Model);
+            cli.model = value();
+            if (std::find(std::begin(kGenerators), std::end(kGenerators), cli.model) == std::end(kGenerators))
+                throw UsageError("--model: unknown model '" + cli.model + "' (expected ball, torus, cone, icosphere or plane)");
+        } else if (flag == "--method" || flag == "--compare") {
+            if (methodGiven) throw UsageError(std::string(flag) + ": give only one of --method and --compare");
+            methodGiven = true;
+            cli.compare = flag == "--compare";
+            cli.methods = parseMethodList(flag, value());
+            if (!cli.compare && cli.methods.size() != 1)
+                throw UsageError("--method: one method only (use --compare for several)");
+        } else if (flag == "--terminator") {
+            const std::string_view v = value();
+            if (v == "off") cli.terminator = CommandLine::Terminator::Off;
+            else if (v == "on") cli.terminator = CommandLine::Terminator::On;
+            else if (v == "both") cli.terminator = CommandLine::Terminator::Both;
+            else throw UsageError("--terminator: expected off, on or both, got '" + std::string(v) + "'");
+        } else if (flag == "--size") {
+            const std::string_view v = value();
+            const std::size_t x = v.find('x');
+            if (x == std::string_view::npos) throw UsageError("--size: expected WIDTHxHEIGHT, e.g. 800x600, got '" + std::string(v) + "'");
+            cli.width = parseInt("--size (width)", v.substr(0, x), 1, 16384);
+            cli.height = parseInt("--size (height)", v.substr(x + 1), 1, 16384);
+        } else if (flag == "--out") {
+            cli.out = value();
+        } else if (flag == "--bounces") {
+            cli.bounces = parseInt(flag, value(), 0, 16);
+        } else if (flag == "--samples") {
+            cli.samples = parseInt(flag, value(), 1, 16);
+        } else if (flag == "--threads") {
+            cli.threads = parseInt(flag, value(), 0, 1024);
+        } else if (flag == "--columns") {
+            cli.columns = parseInt(flag, value(), 1, 64);
+        } else if (flag == "--quiet") {
+            cli.progress = false;
+        } else {
+            throw UsageError("unknown flag '" + std::string(flag) + "'");
+        }
+    }
+    return cli;
+}
+
+std::string helpText() {
+    return R"(bsn-render: ray traces coarse triangle meshes with smooth shading normals from bsnormal,
+beside flat, Phong, PN and Loop-subdivision shading, with the seed paper's lighting model
+(ambient + diffuse/d + specular/d per point light, hard shadows, mirror reflection).
+
+Usage:
+  bsn-render [--scene FILE | --model NAME | --mesh PATH] [--method M | --compare M1,M2,...]
+             [--size WxH] [--out FILE.png] [other flags]
+
+What to render (one of; default: the built-in scene, the seed paper's Ball and Torus on a floor):
+  --scene FILE          a scene file (format: docs/scene-format.md)
+  --model NAME          one built-in model on the built-in stage (floor, two lights, camera):
+                        ball (UV sphere 32x16), torus (48x12), cone (32), icosphere (80), plane
+  --mesh PATH           one mesh file on the built-in stage (needs bsnormal::loadMesh: not merged yet)
+  --print-default-scene print the built-in scene as a scene file and exit
+
+How to shade (objects that name their own method in a scene file keep it):
+  --method M            flat | phong | bspline | pn | subdiv:K   (default: bspline)
+                          flat      the face normal: faceted
+                          phong     interpolated vertex normals: continuous, not smooth
+                          bspline   Phong plus bsnormal's cubic B-spline edge detail: smooth
+                          pn        quadratic normals of PN triangles (Vlachos et al. 2001)
+                          subdiv:K  K rounds of Loop subdivision (OpenMesh), then phong
+                                    (K in 1..5; each round has 4x the triangles)
+  --compare M1,M2,...   render each method and write one labelled side-by-side picture
+  --columns N           pictures per row with --compare (default: up to 4)
+  --terminator off|on|both
+                        shadow rays from the flat triangle (off) or from the smooth surface the
+                        normals imply (on, Hanika 2021, via NormalField::shadowRayOrigin);
+                        both: each method twice, side by side (default: on)
+  --bounces N           mirror reflections per camera ray, 0..16 (default: the scene's, 1)
+
+Output:
+  --size WxH            pixels of one picture (default: 800x600)
+  --samples N           N x N rays per pixel on a regular grid, 1..16 (default: 1)
+  --out FILE.png        where to write the PNG (default: bsn-render.png)
+  --threads N           render threads, 0 = one per hardware thread (default: 0)
+  --quiet               no progress bar on stderr
+  --help, -h            this text
+
+Standard output: one line per rendered picture (method, triangles, field memory, times), then as
+its last line "render_s=<seconds> peak_mb=<MiB>": render_s is the wall time of preparing the
+geometry (subdivision, normal fields, Embree BVH) and tracing, summed over the pictures, without
+writing the PNG; peak_mb is the process's peak resident memory (VmHWM).
+
+Example:
+  bsn-render --compare flat,phong,bspline,subdiv:2 --size 480x360 --out comparison.png
+)";
+}
+
+}  // namespace bsn_render

@@ -1,0 +1,33 @@
+#pragma once
+// A scene's objects made ready to trace for one shading method: triangles in world space, the
+// bsnormal field over them, the material.
+
+#include "method.hpp"
+#include "scene.hpp"
+
+#include <bsnormal/bsnormal.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace bsn_render {
+
+struct TraceObject {
+    /// World space. The object's transform is baked into the positions before the field is built,
+    /// so the field's normals are world-space normals of the transformed shape (a non-uniform
+    /// scale included) and the tracer needs no normal matrix.
+    bsnormal::Mesh mesh;
+    bsnormal::NormalField field;  ///< over `mesh`, for `method.normals`
+    ShadingMethod method;
+    Material material;
+};
+
+/// Loads, subdivides (subdiv:K), transforms and builds the field of every object of `scene`,
+/// each with its own method if it names one, else with `runMethod`. Throws std::runtime_error
+/// (or bsnormal::Error) naming the object's line.
+std::vector<TraceObject> prepareObjects(const Scene& scene, const ShadingMethod& runMethod);
+
+/// Total triangles of all objects (for labels and stats).
+std::size_t triangleCount(const std::vector<TraceObject>& objects);
+
+}  // namespace bsn_render

@@ -1,0 +1,69 @@
+#include "cli.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace bsn_render;
+using Catch::Matchers::Contains;
+
+namespace {
+
+CommandLine parse(std::vector<const char*> args) {
+    args.insert(args.begin(), "bsn-render");
+    return parseCommandLine(int(args.size()), args.data());
+}
+
+}  // namespace
+
+TEST_CASE("command line: defaults render the default scene with bspline", "[cli]") {
+    const CommandLine cli = parse({});
+    CHECK(cli.source == CommandLine::Source::DefaultScene);
+    REQUIRE(cli.methods.size() == 1);
+    CHECK(cli.methods[0].name() == "bspline");
+    CHECK(cli.terminator == CommandLine::Terminator::On);
+    CHECK(!cli.bounces);
+}
+
+TEST_CASE("command line: every flag is read", "[cli]") {
+    const CommandLine cli = parse({"--model", "torus", "--compare", "flat,subdiv:2,pn", "--size", "640x360", "--out", "x.png",
+                                   "--terminator", "both", "--bounces", "0", "--samples", "2", "--threads", "3",
+                                   "--columns", "1", "--quiet"});
+    CHECK(cli.source == CommandLine::Source::Model);
+    CHECK(cli.model == "torus");
+    CHECK(cli.compare);
+    REQUIRE(cli.methods.size() == 3);
+    CHECK(cli.methods[1].subdivisions == 2);
+    CHECK(cli.width == 640);
+    CHECK(cli.height == 360);
+    CHECK(cli.out == "x.png");
+    CHECK(cli.terminator == CommandLine::Terminator::Both);
+    CHECK(cli.bounces == 0);
+    CHECK(cli.samples == 2);
+    CHECK(cli.threads == 3);
+    CHECK(cli.columns == 1);
+    CHECK(!cli.progress);
+    CHECK(parse({"--scene", "a.scene"}).sceneFile == "a.scene");
+    CHECK(parse({"--mesh", "m.obj"}).source == CommandLine::Source::MeshFile);
+    CHECK(parse({"--help"}).help);
+}
+
+TEST_CASE("command line: bad flags say what is wrong", "[cli][bad input]") {
+    CHECK_THROWS_WITH(parse({"--size", "640"}), Contains("--size: expected WIDTHxHEIGHT"));
+    CHECK_THROWS_WITH(parse({"--size", "0x10"}), Contains("1..16384"));
+    CHECK_THROWS_WITH(parse({"--method", "gouraud"}), Contains("--method: unknown method 'gouraud'"));
+    CHECK_THROWS_WITH(parse({"--method", "flat,phong"}), Contains("use --compare"));
+    CHECK_THROWS_WITH(parse({"--method", "flat", "--compare", "pn"}), Contains("only one of --method and --compare"));
+    CHECK_THROWS_WITH(parse({"--scene", "a", "--model", "ball"}), Contains("only one of --scene, --model and --mesh"));
+    CHECK_THROWS_WITH(parse({"--model", "teapot"}), Contains("unknown model 'teapot'"));
+    CHECK_THROWS_WITH(parse({"--terminator", "yes"}), Contains("expected off, on or both"));
+    CHECK_THROWS_WITH(parse({"--out"}), Contains("--out: missing its value"));
+    CHECK_THROWS_WITH(parse({"--frobnicate"}), Contains("unknown flag '--frobnicate'"));
+    CHECK_THROWS_AS(parse({"--bounces", "-1"}), UsageError);
+}
+
+TEST_CASE("command line: --help explains every flag", "[cli]") {
+    const std::string help = helpText();
+    for (const char* flag : {"--scene", "--model", "--mesh", "--print-default-scene", "--method", "--compare", "--columns",
+                             "--terminator", "--bounces", "--size", "--samples", "--out", "--threads", "--quiet", "--help",
+                             "render_s=", "peak_mb="})
+        CHECK_THAT(help, Contains(flag));
+}
