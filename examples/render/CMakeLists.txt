@@ -49,6 +49,7 @@ if(BSNORMAL_BUILD_TESTS)
         tests/scene_test.cpp
         tests/shading_test.cpp
         tests/image_test.cpp
+        tests/geometry_test.cpp
         tests/tracer_test.cpp
         tests/cli_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -142,10 +142,11 @@ Output:
   --quiet               no progress bar on stderr
   --help, -h            this text
 
-Standard output: one line per rendered picture (method, triangles, field memory, times), then as
-its last line "render_s=<seconds> peak_mb=<MiB>": render_s is the wall time of preparing the
-geometry (subdivision, normal fields, Embree BVH) and tracing, summed over the pictures, without
-writing the PNG; peak_mb is the process's peak resident memory (VmHWM).
+Standard output: one line per picture (method; triangles shaded by it, a floor that keeps its
+own method not counted; memory of the normal fields; prepare, BVH and trace times), then as the
+last line "render_s=<seconds> peak_mb=<MiB>". render_s: wall time of preparing the geometry
+(subdivision, normal fields, Embree BVH) and tracing, summed over the pictures, without writing
+the PNG. peak_mb: the process's peak resident memory (VmHWM).
 
 Example:
   bsn-render --compare flat,phong,bspline,subdiv:2 --size 480x360 --out comparison.png

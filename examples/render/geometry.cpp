@@ -69,6 +69,7 @@ std::vector<TraceObject> prepareObjects(const Scene& scene, const ShadingMethod&
     for (const SceneObject& object : scene.objects) {
         try {
             objects.push_back(prepare(object, scene, object.method.value_or(runMethod)));
+            objects.back().ownMethod = object.method.has_value();
         } catch (const std::exception& e) {
             const std::string where = object.line > 0 ? "object on line " + std::to_string(object.line) : "object";
             throw std::runtime_error(where + " (" + object.mesh.name + "): " + e.what());
@@ -79,7 +80,8 @@ std::vector<TraceObject> prepareObjects(const Scene& scene, const ShadingMethod&
 
 std::size_t triangleCount(const std::vector<TraceObject>& objects) {
     std::size_t n = 0;
-    for (const TraceObject& o : objects) n += o.mesh.triangles.size();
+    for (const TraceObject& o : objects)
+        if (!o.ownMethod) n += o.mesh.triangles.size();
     return n;
 }
 

@@ -19,6 +19,7 @@ struct TraceObject {
     bsnormal::Mesh mesh;
     bsnormal::NormalField field;  ///< over `mesh`, for `method.normals`
     ShadingMethod method;
+    bool ownMethod = false;  ///< the scene names this object's method (a floor: flat), not the run
     Material material;
 };
 
@@ -27,7 +28,8 @@ struct TraceObject {
 /// (or bsnormal::Error) naming the object's line.
 std::vector<TraceObject> prepareObjects(const Scene& scene, const ShadingMethod& runMethod);
 
-/// Total triangles of all objects (for labels and stats).
+/// Total triangles of the objects shaded by the run's method (a floor that keeps its own is not
+/// counted): what a comparison of methods compares.
 std::size_t triangleCount(const std::vector<TraceObject>& objects);
 
 }  // namespace bsn_render

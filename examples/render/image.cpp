@@ -21,7 +21,7 @@ void writePng(const Image& image, const std::filesystem::path& file) {
         throw std::runtime_error(file.string() + ": cannot write the PNG file");
 }
 
-int labelScale(int height) { return std::max(1, height / 180); }
+int labelScale(int height) { return std::clamp(height / 150, 1, 4); }
 
 void drawLabel(Image& image, int x, int y, const std::string& text, int scale) {
     std::vector<std::string> lines(1);

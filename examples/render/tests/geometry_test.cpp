@@ -1,0 +1,65 @@
+// Objects made ready to trace: transforms baked in, subdivision, fit, the floor's own method.
+#include "builtin_scenes.hpp"
+#include "geometry.hpp"
+#include "scene_mesh.hpp"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+using namespace bsn_render;
+using Catch::Matchers::Contains;
+
+TEST_CASE("prepareObjects: subdiv:K subdivides the run's objects, not a floor with its own method", "[geometry]") {
+    const Scene scene = defaultScene();  // floor (method flat), ball 960, torus 1152
+    const auto coarse = prepareObjects(scene, parseMethod("bspline"));
+    const auto fine = prepareObjects(scene, parseMethod("subdiv:1"));
+    CHECK(triangleCount(coarse) == 960 + 1152);
+    CHECK(triangleCount(fine) == 4 * (960 + 1152));
+    CHECK(fine[0].mesh.triangles.size() == 2);
+    CHECK(fine[0].field.method() == bsnormal::Method::Flat);
+    CHECK(fine[1].field.method() == bsnormal::Method::Phong);  // the baseline: subdivide, then Phong
+    CHECK(coarse[1].field.method() == bsnormal::Method::BSpline);
+}
+
+TEST_CASE("prepareObjects: the transform is baked into the positions, normals follow it", "[geometry]") {
+    Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject ball scale 2 translate 0 0 3\n"
+                             "object plane scale -1 1 1\n", "t", ".");
+    const auto objects = prepareObjects(scene, parseMethod("phong"));
+    for (const glm::vec3& p : objects[0].mesh.positions) CHECK(glm::length(p - glm::vec3(0, 0, 3)) == Approx(2.f).margin(1e-5));
+    // The ball's normal at a vertex points away from its centre.
+    const glm::uvec3 t = objects[0].mesh.triangles[100];
+    const glm::vec3 radial = glm::normalize(objects[0].mesh.positions[t[0]] - glm::vec3(0, 0, 3));
+    CHECK(glm::dot(objects[0].field.vertexNormal(100, 0), radial) > 0.99f);
+    // A mirroring scale keeps the plane's normal up (+z): the winding is swapped back.
+    CHECK(objects[1].field.evaluateNormal(0, {0.3f, 0.3f}).z == Approx(1.f));
+}
+
+TEST_CASE("prepareObjects: fit puts the coarse mesh into [-1,1]^2 x [0,2] on the floor", "[geometry]") {
+    const Scene scene = stageScene({MeshSource::Kind::Generator, "torus", {}});
+    for (const char* method : {"flat", "subdiv:2"}) {
+        const auto objects = prepareObjects(scene, parseMethod(method));
+        glm::vec3 low(1e9f), high(-1e9f);
+        for (const glm::vec3& p : objects[1].mesh.positions) low = glm::min(low, p), high = glm::max(high, p);
+        INFO(method);
+        CHECK(low.z >= -1e-5f);
+        CHECK(std::max(high.x - low.x, high.y - low.y) <= 2.f + 1e-5f);
+        if (std::string(method) == "flat") {
+            CHECK(low.z == Approx(0.f).margin(1e-5));
+            CHECK(high.x - low.x == Approx(2.f));
+        }
+    }
+}
+
+TEST_CASE("loadSceneMesh: the paper's models at the paper's face counts; files wait for the loader", "[geometry]") {
+    auto faces = [](const char* name) { return loadSceneMesh({MeshSource::Kind::Generator, name, {}}).mesh.triangles.size(); };
+    CHECK(faces("ball") == 960);
+    CHECK(faces("torus") == 1152);
+    CHECK(faces("cone") == 62);
+    CHECK(faces("icosphere") == 80);
+    CHECK(faces("plane") == 2);
+    CHECK(loadSceneMesh({MeshSource::Kind::Generator, "cone", {}}).creaseDegrees == 60.f);
+    CHECK_THROWS_WITH(loadSceneMesh({MeshSource::Kind::File, "m.obj", "dir/m.obj"}),
+                      Contains("dir/m.obj") && Contains("not merged yet"));
+    const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject file m.obj\n", "t", "d");
+    CHECK_THROWS_WITH(prepareObjects(scene, parseMethod("flat")), Contains("object on line 2 (m.obj)"));
+}
