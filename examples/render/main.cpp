@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 
 namespace {
@@ -22,6 +23,10 @@ using namespace bsn_render;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
+
+// Processor time of the whole process, all threads: less disturbed than wall time by other work
+// on a shared machine, so a cross-check of the render-time ratios.
+double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 Scene chooseScene(const CommandLine& cli) {
     switch (cli.source) {
@@ -57,20 +62,22 @@ int run(const CommandLine& cli) {
     for (const Variant& variant : variants(cli)) {
         const std::string name = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
         const Clock::time_point start = Clock::now();
+        const double cpuStart = cpuSeconds();
         const std::vector<TraceObject> objects = prepareObjects(scene, variant.method);
         const Clock::time_point prepared = Clock::now();
         const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
         const Clock::time_point built = Clock::now();
         pictures.push_back(tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? name : ""}));
         const Clock::time_point traced = Clock::now();
+        const double cpu = cpuSeconds() - cpuStart;
         renderSeconds += seconds(start, traced);
 
         std::size_t fieldBytes = 0;
         for (const TraceObject& o : objects) fieldBytes += o.field.memoryBytes();
         const std::size_t triangles = triangleCount(objects);
-        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f\n",
+        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f\n",
                     variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", triangles,
-                    double(fieldBytes) / 1024.0, seconds(start, prepared), seconds(prepared, built), seconds(built, traced));
+                    double(fieldBytes) / 1024.0, seconds(start, prepared), seconds(prepared, built), seconds(built, traced), cpu);
         labels.push_back(variant.method.label() + (labelTerminator ? (variant.terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF") : "") +
                          "\n" + std::to_string(triangles) + " TRIANGLES");
     }
