@@ -7,7 +7,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <map>
 #include <limits>
 #include <stdexcept>
 
@@ -29,6 +31,24 @@ glm::mat4 fitMatrix(const bsnormal::Mesh& mesh) {
     return glm::scale(glm::mat4(1.f), glm::vec3(2.f / extent)) * glm::translate(glm::mat4(1.f), -centre);
 }
 
+/// The mesh with vertices at identical positions merged. Loop subdivision smooths across shared
+/// edges only, and a mesh may split a vertex to give its faces separate normals (the cone's apex,
+/// an OBJ file's seams): unwelded, every such edge would be subdivided as an open boundary.
+bsnormal::Mesh weldIdenticalPositions(const bsnormal::Mesh& mesh) {
+    bsnormal::Mesh welded;
+    std::map<std::array<float, 3>, std::uint32_t> index;
+    std::vector<std::uint32_t> remap(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        const auto [it, inserted] = index.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(welded.positions.size()));
+        if (inserted) welded.positions.push_back(p);
+        remap[i] = it->second;
+    }
+    welded.triangles.reserve(mesh.triangles.size());
+    for (const glm::uvec3& t : mesh.triangles) welded.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
+    return welded;
+}
+
 TraceObject prepare(const SceneObject& object, const Scene& scene, const ShadingMethod& method) {
     SceneMesh source = loadSceneMesh(object.mesh);
     // Fitted on the coarse mesh, so that a subdivided mesh (Loop shrinks it a little) stays where
@@ -40,7 +60,8 @@ TraceObject prepare(const SceneObject& object, const Scene& scene, const Shading
     result.method = method;
     result.material = scene.materials.at(object.material);
     if (method.subdivisions > 0) {
-        bsnormal::suite::Subdivided fine = bsnormal::suite::loopSubdivide(source.mesh, method.subdivisions);
+        bsnormal::suite::Subdivided fine =
+            bsnormal::suite::loopSubdivide(weldIdenticalPositions(source.mesh), method.subdivisions);
         if (fine.droppedFaces > 0)
             std::fprintf(stderr, "bsn-render: warning: object on line %d: Loop subdivision dropped %zu non-manifold faces\n",
                          object.line, fine.droppedFaces);

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <map>
+
 using namespace bsn_render;
 using Catch::Matchers::Contains;
 
@@ -62,4 +64,18 @@ TEST_CASE("loadSceneMesh: the paper's models at the paper's face counts; files w
                       Contains("dir/m.obj") && Contains("not merged yet"));
     const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject file m.obj\n", "t", "d");
     CHECK_THROWS_WITH(prepareObjects(scene, parseMethod("flat")), Contains("object on line 2 (m.obj)"));
+}
+
+TEST_CASE("prepareObjects: subdivision welds split vertices first, so the cone stays closed", "[geometry]") {
+    // The cone's apex is one vertex per side face (a crease); unwelded, Loop subdivision would
+    // treat every side edge as an open boundary and fray the cone into strips.
+    const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject cone\n", "t", ".");
+    const auto objects = prepareObjects(scene, parseMethod("subdiv:1"));
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (const glm::uvec3& t : objects[0].mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+    int boundary = 0;
+    for (const auto& [edge, n] : uses) boundary += n != 2;
+    CHECK(objects[0].mesh.triangles.size() == 4 * 62);
+    CHECK(boundary == 0);
 }
