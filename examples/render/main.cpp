@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -52,34 +54,54 @@ std::vector<Variant> variants(const CommandLine& cli) {
     return result;
 }
 
+/// One picture and what it cost.
+struct Rendered {
+    Image picture;
+    std::size_t triangles = 0, fieldBytes = 0;
+    double prepareSeconds = 0, bvhSeconds = 0, traceSeconds = 0, cpuSeconds = 0;
+    double wallSeconds() const { return prepareSeconds + bvhSeconds + traceSeconds; }
+};
+
+Rendered render(const Scene& scene, const Variant& variant, const CommandLine& cli) {
+    Rendered r;
+    const Clock::time_point start = Clock::now();
+    const double cpuStart = cpuSeconds();
+    const std::vector<TraceObject> objects = prepareObjects(scene, variant.method);
+    const Clock::time_point prepared = Clock::now();
+    const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
+    const Clock::time_point built = Clock::now();
+    const std::string title = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
+    r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""});
+    const Clock::time_point traced = Clock::now();
+
+    r.cpuSeconds = cpuSeconds() - cpuStart;
+    r.prepareSeconds = seconds(start, prepared);
+    r.bvhSeconds = seconds(prepared, built);
+    r.traceSeconds = seconds(built, traced);
+    r.triangles = triangleCount(objects);
+    for (const TraceObject& o : objects) r.fieldBytes += o.field.memoryBytes();
+    return r;
+}
+
+std::string label(const Variant& variant, std::size_t triangles, bool showTerminator) {
+    std::string text = variant.method.label();
+    if (showTerminator) text += variant.terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
+    return text + "\n" + std::to_string(triangles) + " TRIANGLES";
+}
+
 int run(const CommandLine& cli) {
     const Scene scene = chooseScene(cli);
-    const bool labelTerminator = cli.terminator == CommandLine::Terminator::Both;
     std::vector<Image> pictures;
     std::vector<std::string> labels;
     double renderSeconds = 0.0;
-
     for (const Variant& variant : variants(cli)) {
-        const std::string name = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
-        const Clock::time_point start = Clock::now();
-        const double cpuStart = cpuSeconds();
-        const std::vector<TraceObject> objects = prepareObjects(scene, variant.method);
-        const Clock::time_point prepared = Clock::now();
-        const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
-        const Clock::time_point built = Clock::now();
-        pictures.push_back(tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? name : ""}));
-        const Clock::time_point traced = Clock::now();
-        const double cpu = cpuSeconds() - cpuStart;
-        renderSeconds += seconds(start, traced);
-
-        std::size_t fieldBytes = 0;
-        for (const TraceObject& o : objects) fieldBytes += o.field.memoryBytes();
-        const std::size_t triangles = triangleCount(objects);
+        Rendered r = render(scene, variant, cli);
         std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f\n",
-                    variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", triangles,
-                    double(fieldBytes) / 1024.0, seconds(start, prepared), seconds(prepared, built), seconds(built, traced), cpu);
-        labels.push_back(variant.method.label() + (labelTerminator ? (variant.terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF") : "") +
-                         "\n" + std::to_string(triangles) + " TRIANGLES");
+                    variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", r.triangles,
+                    double(r.fieldBytes) / 1024.0, r.prepareSeconds, r.bvhSeconds, r.traceSeconds, r.cpuSeconds);
+        renderSeconds += r.wallSeconds();
+        labels.push_back(label(variant, r.triangles, cli.terminator == CommandLine::Terminator::Both));
+        pictures.push_back(std::move(r.picture));
     }
 
     const int columns = cli.columns > 0 ? cli.columns : std::min<int>(4, int(pictures.size()));
