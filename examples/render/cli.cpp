@@ -144,7 +144,7 @@ Output:
 
 Standard output: one line per picture (method; triangles shaded by it, a floor that keeps its
 own method not counted; memory of the normal fields; prepare, BVH and trace wall times; processor
-time of all threads over the three), then as the
+time of all threads over the three; rays traced by kind), then as the
 last line "render_s=<seconds> peak_mb=<MiB>". render_s: wall time of preparing the geometry
 (subdivision, normal fields, Embree BVH) and tracing, summed over the pictures, without writing
 the PNG. peak_mb: the process's peak resident memory (VmHWM).

@@ -58,6 +58,7 @@ std::vector<Variant> variants(const CommandLine& cli) {
 struct Rendered {
     Image picture;
     std::size_t triangles = 0, fieldBytes = 0;
+    RayCounts rays;
     double prepareSeconds = 0, bvhSeconds = 0, traceSeconds = 0, cpuSeconds = 0;
     double wallSeconds() const { return prepareSeconds + bvhSeconds + traceSeconds; }
 };
@@ -71,7 +72,7 @@ Rendered render(const Scene& scene, const Variant& variant, const CommandLine& c
     const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
     const Clock::time_point built = Clock::now();
     const std::string title = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
-    r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""});
+    r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""}, &r.rays);
     const Clock::time_point traced = Clock::now();
 
     r.cpuSeconds = cpuSeconds() - cpuStart;
@@ -96,9 +97,11 @@ int run(const CommandLine& cli) {
     double renderSeconds = 0.0;
     for (const Variant& variant : variants(cli)) {
         Rendered r = render(scene, variant, cli);
-        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f\n",
+        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
+                    "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
                     variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", r.triangles,
-                    double(r.fieldBytes) / 1024.0, r.prepareSeconds, r.bvhSeconds, r.traceSeconds, r.cpuSeconds);
+                    double(r.fieldBytes) / 1024.0, r.prepareSeconds, r.bvhSeconds, r.traceSeconds, r.cpuSeconds,
+                    (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow, (unsigned long long)r.rays.reflection);
         renderSeconds += r.wallSeconds();
         labels.push_back(label(variant, r.triangles, cli.terminator == CommandLine::Terminator::Both));
         pictures.push_back(std::move(r.picture));

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -87,7 +88,7 @@ bool Tracer::occluded(const glm::vec3& origin, const glm::vec3& direction, float
     return ray.tfar < 0.f;  // Embree sets tfar to -inf when it finds any hit
 }
 
-glm::vec3 Tracer::intensity(const Ray& ray, int depth) const {
+glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
     RTCRayHit rayHit;
     setRay(rayHit.ray, ray.origin, ray.direction, kInfinity);
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -134,6 +135,7 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth) const {
         if (!(distance > 0.f)) continue;
         const glm::vec3 s = toLight / distance;
         if (glm::dot(s, ns) <= 0.f) continue;  // no term from a light behind the shading normal: no ray
+        if (rays) ++rays->shadow;
         const glm::vec3 shadowRay = light.position - shadowOrigin;
         const float shadowDistance = glm::length(shadowRay);
         if (occluded(shadowOrigin, shadowRay / shadowDistance, shadowDistance * (1.f - 1e-5f))) continue;
@@ -146,12 +148,13 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth) const {
         glm::vec3 mirrored = mirror(toViewer, ns);
         if (glm::dot(mirrored, ng) <= 0.f) mirrored = mirror(toViewer, ng);
         const Ray reflected{p + epsilon_ * ng, glm::normalize(mirrored)};
-        result += reflectionTerm(material, intensity(reflected, depth + 1));
+        if (rays) ++rays->reflection;
+        result += reflectionTerm(material, intensity(reflected, depth + 1, rays));
     }
     return result;
 }
 
-Image Tracer::render(const ImageOptions& options) const {
+Image Tracer::render(const ImageOptions& options, RayCounts* rays) const {
     const PinholeCamera camera(scene_.camera, options.width, options.height);
     Image image(options.width, options.height);
     constexpr int tile = 32;
@@ -162,7 +165,9 @@ Image Tracer::render(const ImageOptions& options) const {
 
     Progress progress(options.progressTitle, tiles);
     std::atomic<int> nextTile{0};
+    std::mutex countsMutex;
     auto work = [&] {
+        RayCounts counts;  // per thread, added up once at the end
         for (int t = nextTile++; t < tiles; t = nextTile++) {
             const int x0 = t % tilesX * tile, y0 = t / tilesX * tile;
             for (int y = y0; y < std::min(y0 + tile, options.height); ++y)
@@ -171,10 +176,16 @@ Image Tracer::render(const ImageOptions& options) const {
                     for (int sy = 0; sy < n; ++sy)
                         for (int sx = 0; sx < n; ++sx)
                             sum += intensity(camera.ray(float(x) + (float(sx) + 0.5f) / float(n),
-                                                        float(y) + (float(sy) + 0.5f) / float(n)));
+                                                        float(y) + (float(sy) + 0.5f) / float(n)),
+                                             0, &counts);
+                    counts.camera += std::uint64_t(n * n);
                     image.at(x, y) = sum * weight;
                 }
             progress.step();
+        }
+        if (rays) {
+            const std::lock_guard lock(countsMutex);
+            *rays += counts;
         }
     };
     {

@@ -10,6 +10,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,16 @@ struct ImageOptions {
     std::string progressTitle;  ///< empty: no progress bar on stderr
 };
 
+/// Rays traced, by kind: the work a picture took beside its time. The shading normals change it:
+/// they decide which lights face a hit (a shadow ray each) and where reflections go.
+struct RayCounts {
+    std::uint64_t camera = 0, shadow = 0, reflection = 0;
+    RayCounts& operator+=(const RayCounts& o) {
+        camera += o.camera, shadow += o.shadow, reflection += o.reflection;
+        return *this;
+    }
+};
+
 class Tracer {
 public:
     /// Builds Embree's BVH over `objects` (one triangle geometry each, geomID = index). `objects`
@@ -37,10 +48,12 @@ public:
     Tracer& operator=(const Tracer&) = delete;
 
     /// The intensity arriving along `ray` (seen from its origin); `depth` reflections so far.
-    glm::vec3 intensity(const Ray& ray, int depth = 0) const;
+    /// The secondary rays it traces are added to `rays` when given.
+    glm::vec3 intensity(const Ray& ray, int depth = 0, RayCounts* rays = nullptr) const;
 
-    /// Renders the scene's camera view, tile by tile on `options.threads` threads.
-    Image render(const ImageOptions& options) const;
+    /// Renders the scene's camera view, tile by tile on `options.threads` threads; the rays it
+    /// traced are added to `rays` when given.
+    Image render(const ImageOptions& options, RayCounts* rays = nullptr) const;
 
 private:
     bool occluded(const glm::vec3& origin, const glm::vec3& direction, float distance) const;

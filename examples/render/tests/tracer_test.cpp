@@ -41,6 +41,15 @@ TEST_CASE("tracer: a ray down onto a lit floor gets every term of the paper's fo
     checkNear(noBounce.intensity({{0.f, 0.f, 1.f}, -up}), direct);
     // A miss sees the background.
     checkNear(tracer.intensity({{0.f, 0.f, 1.f}, up}), scene.background);
+
+    // One shadow ray to the light, one reflection ray (which misses: no more rays).
+    RayCounts rays;
+    tracer.intensity({{0.f, 0.f, 1.f}, -up}, 0, &rays);
+    CHECK(rays.shadow == 1);
+    CHECK(rays.reflection == 1);
+    RayCounts picture;
+    tracer.render({8, 6, 2, 1, ""}, &picture);
+    CHECK(picture.camera == 8 * 6 * 4);
 }
 
 TEST_CASE("tracer: the back of a surface is shaded with flipped normals", "[tracer]") {
