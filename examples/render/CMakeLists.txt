@@ -26,6 +26,9 @@ add_library(bsn_render_core STATIC
     image.cpp
     peak_memory.cpp
     cli.cpp)
+# One translation unit: the files share the heavy headers (GLM, Embree, the standard library), and
+# the README promises the whole build and the render in under a minute on 2 cores.
+set_target_properties(bsn_render_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(bsn_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bsn_render_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(bsn_render_core PUBLIC bsnormal::bsnormal bsnormal_suite embree Threads::Threads)
