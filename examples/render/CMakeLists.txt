@@ -82,6 +82,11 @@ if(BSNORMAL_BUILD_TESTS)
                 "-DARGS=--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
                 "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'"
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    # Phase 1: mesh files wait for bsnormal::loadMesh; the message says so (this test changes then).
+    add_test(NAME render.bsn-render.mesh_file_needs_loader
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
+                "-DARGS=--mesh;suzanne.obj" "-DEXPECT_ERROR=suzanne.obj: mesh files need bsnormal::loadMesh (not merged yet)"
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
     add_test(NAME render.bsn-render.bad_flag
         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
                 "-DARGS=--method;gouraud" "-DEXPECT_ERROR=unknown method 'gouraud'"
