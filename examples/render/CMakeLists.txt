@@ -57,7 +57,7 @@ if(BSNORMAL_BUILD_TESTS)
         tests/cli_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
-    catch_discover_tests(bsn_render_tests TEST_PREFIX "render: ")
+    catch_discover_tests(bsn_render_tests TEST_PREFIX "render.")
 
     # The program itself: a tiny picture of the default scene with each method.
     foreach(method flat phong bspline pn subdiv:1)

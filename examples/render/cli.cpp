@@ -144,10 +144,11 @@ Output:
 
 Standard output: one line per picture (method; triangles shaded by it, a floor that keeps its
 own method not counted; memory of the normal fields; prepare, BVH and trace wall times; processor
-time of all threads over the three; rays traced by kind), then as the
-last line "render_s=<seconds> peak_mb=<MiB>". render_s: wall time of preparing the geometry
-(subdivision, normal fields, Embree BVH) and tracing, summed over the pictures, without writing
-the PNG. peak_mb: the process's peak resident memory (VmHWM).
+time of all threads; rays traced by kind), then, as the last line,
+"render_s=<seconds> peak_mb=<MiB>". render_s: wall time of preparing the geometry (subdivision,
+normal fields, Embree BVH) and tracing, summed over the pictures, PNG writing excluded.
+peak_mb: the process's peak resident memory (VmHWM). Errors go to stderr; exit status 1 for a
+scene or mesh that cannot be used, 2 for a bad command line.
 
 Example:
   bsn-render --compare flat,phong,bspline,subdiv:2 --size 480x360 --out comparison.png
