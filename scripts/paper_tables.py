@@ -127,6 +127,8 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add(f"- Each render: `bsn-render --model M --method X --size {args.size} --bounces 1 --threads {args.threads}`:"
         " the built-in stage (floor, two point lights with hard shadows, one mirror bounce on floor and model),"
         " one ray per pixel.")
+    add("- Normals: bsnormal's defaults (vertex normals weighted by corner angle; the paper averaged the face"
+        " normals uniformly), crease angle 180 degrees except the Cone's own 60.")
     add("- `render_s` is the wall time of preparing the geometry (subdivision, bsnormal field, Embree BVH) and"
         " tracing; `peak_mb` the process's peak resident memory (VmHWM). One process per render.")
     add(f"- {args.rounds} rounds; in each, every model with every method, the order of the methods rotated from"
