@@ -1,0 +1,138 @@
+// bsn-render: the seed paper's ray tracer, with shading normals from bsnormal.
+//
+//   bsn-render --compare flat,phong,bspline,subdiv:2 --size 480x360 --out comparison.png
+//
+// For each shading method: prepare the objects (subdivide, build the normal field), build
+// Embree's BVH, trace the picture. Several pictures go side by side, labelled. `bsn-render --help`
+// lists every flag; docs/render.md explains them.
+#include "builtin_scenes.hpp"
+#include "cli.hpp"
+#include "geometry.hpp"
+#include "image.hpp"
+#include "peak_memory.hpp"
+#include "tracer.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace bsn_render;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
+
+// Processor time of the whole process, all threads: less disturbed than wall time by other work
+// on a shared machine, so a cross-check of the render-time ratios.
+double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
+
+Scene chooseScene(const CommandLine& cli) {
+    switch (cli.source) {
+    case CommandLine::Source::SceneFile: return loadSceneFile(cli.sceneFile);
+    case CommandLine::Source::Model: return stageScene({MeshSource::Kind::Generator, cli.model, {}});
+    case CommandLine::Source::MeshFile: return stageScene({MeshSource::Kind::File, cli.meshFile.string(), cli.meshFile});
+    case CommandLine::Source::DefaultScene: break;
+    }
+    return defaultScene();
+}
+
+struct Variant {
+    ShadingMethod method;
+    bool terminatorOffset;
+};
+
+std::vector<Variant> variants(const CommandLine& cli) {
+    std::vector<Variant> result;
+    for (const ShadingMethod& m : cli.methods) {
+        if (cli.terminator != CommandLine::Terminator::On) result.push_back({m, false});
+        if (cli.terminator != CommandLine::Terminator::Off) result.push_back({m, true});
+    }
+    return result;
+}
+
+/// One picture and what it cost.
+struct Rendered {
+    Image picture;
+    std::size_t triangles = 0, fieldBytes = 0;
+    RayCounts rays;
+    double prepareSeconds = 0, bvhSeconds = 0, traceSeconds = 0, cpuSeconds = 0;
+    double wallSeconds() const { return prepareSeconds + bvhSeconds + traceSeconds; }
+};
+
+Rendered render(const Scene& scene, const Variant& variant, const CommandLine& cli) {
+    Rendered r;
+    const Clock::time_point start = Clock::now();
+    const double cpuStart = cpuSeconds();
+    const std::vector<TraceObject> objects = prepareObjects(scene, variant.method);
+    const Clock::time_point prepared = Clock::now();
+    const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
+    const Clock::time_point built = Clock::now();
+    const std::string title = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
+    r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""}, &r.rays);
+    const Clock::time_point traced = Clock::now();
+
+    r.cpuSeconds = cpuSeconds() - cpuStart;
+    r.prepareSeconds = seconds(start, prepared);
+    r.bvhSeconds = seconds(prepared, built);
+    r.traceSeconds = seconds(built, traced);
+    r.triangles = triangleCount(objects);
+    for (const TraceObject& o : objects) r.fieldBytes += o.field.memoryBytes();
+    return r;
+}
+
+std::string label(const Variant& variant, std::size_t triangles, bool showTerminator) {
+    std::string text = variant.method.label();
+    if (showTerminator) text += variant.terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
+    return text + "\n" + std::to_string(triangles) + " TRIANGLES";
+}
+
+int run(const CommandLine& cli) {
+    const Scene scene = chooseScene(cli);
+    std::vector<Image> pictures;
+    std::vector<std::string> labels;
+    double renderSeconds = 0.0;
+    for (const Variant& variant : variants(cli)) {
+        Rendered r = render(scene, variant, cli);
+        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
+                    "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
+                    variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", r.triangles,
+                    double(r.fieldBytes) / 1024.0, r.prepareSeconds, r.bvhSeconds, r.traceSeconds, r.cpuSeconds,
+                    (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow, (unsigned long long)r.rays.reflection);
+        renderSeconds += r.wallSeconds();
+        labels.push_back(label(variant, r.triangles, cli.terminator == CommandLine::Terminator::Both));
+        pictures.push_back(std::move(r.picture));
+    }
+
+    const int columns = cli.columns > 0 ? cli.columns : std::min<int>(4, int(pictures.size()));
+    writePng(pictures.size() == 1 ? pictures.front() : sideBySide(pictures, labels, columns), cli.out);
+    std::printf("wrote %s\n", cli.out.string().c_str());
+    std::printf("render_s=%.4f peak_mb=%.2f\n", renderSeconds, peakMemoryMiB());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const CommandLine cli = parseCommandLine(argc, argv);
+        if (cli.help) {
+            std::fputs(helpText().c_str(), stdout);
+            return 0;
+        }
+        if (cli.printDefaultScene) {
+            std::fwrite(defaultSceneText().data(), 1, defaultSceneText().size(), stdout);
+            return 0;
+        }
+        return run(cli);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "bsn-render: %s\nRun 'bsn-render --help' for the flags.\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bsn-render: %s\n", e.what());
+        return 1;
+    }
+}
