@@ -19,10 +19,16 @@ find_package(glm 0.9.9 CONFIG REQUIRED)
 include(GenerateExportHeader)
 include(GNUInstallDirs)
 
-# The data flow of a build, in order (see docs/method.md).
+# The data flow of a build, in order (see docs/method.md); after validate, the optional loader
+# (load_mesh, then one reader per format), which makes the Mesh a build starts from.
 add_library(bsnormal
     src/error.cpp
     src/validate.cpp
+    src/load_mesh.cpp
+    src/read_obj.cpp
+    src/read_ply.cpp
+    src/read_off.cpp
+    src/read_stl.cpp
     src/face_geometry.cpp
     src/topology.cpp
     src/creases.cpp

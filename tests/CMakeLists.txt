@@ -8,9 +8,19 @@ add_executable(bsnormal_tests
     normal_field_bad_input_test.cpp
     normal_field_hard_cases_test.cpp
     normal_field_invariance_test.cpp
+    load_mesh_test.cpp
     suite_test.cpp)
 target_link_libraries(bsnormal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2)
 catch_discover_tests(bsnormal_tests)
+
+# The shared test meshes live beside the repository (<root>/../shared). The tests that read them
+# fail when the folder is missing; they never skip.
+set(BSNORMAL_TEST_MESHES ${PROJECT_SOURCE_DIR}/../shared/data/meshes)
+cmake_path(NORMAL_PATH BSNORMAL_TEST_MESHES)
+if(NOT IS_DIRECTORY ${BSNORMAL_TEST_MESHES})
+    message(WARNING "test meshes not found at ${BSNORMAL_TEST_MESHES}: the tests that read them will fail")
+endif()
+target_compile_definitions(bsnormal_tests PRIVATE BSNORMAL_TEST_MESHES="${BSNORMAL_TEST_MESHES}")
 
 # Tests of the preprocessing steps themselves (need the internal headers and a static library).
 if(NOT BUILD_SHARED_LIBS)

@@ -1,10 +1,12 @@
 #pragma once
-// bsnormal::Mesh: an owning triangle mesh, e.g. what a loader or generator returns.
+// bsnormal::Mesh: an owning triangle mesh, and bsnormal::loadMesh, which reads one from a file.
 
+#include <bsnormal/export.hpp>
 #include <bsnormal/mesh_view.hpp>
 
 #include <glm/vec3.hpp>
 
+#include <filesystem>
 #include <vector>
 
 namespace bsnormal {
@@ -20,5 +22,40 @@ struct Mesh {
     /// The same view without the normals, so that a build computes them.
     MeshView viewWithoutNormals() const { return {positions, triangles, {}}; }
 };
+
+/// How loadMesh treats the file's vertices.
+struct LoadOptions {
+    /// Merge vertices whose positions lie within this distance of each other (object units; 0:
+    /// only identical positions). Negative, the default: every vertex the file writes is kept,
+    /// so coincident but distinct vertices (a seam, the corners of an eye) stay distinct.
+    /// A vertex merges into the lowest-numbered kept vertex within the distance (merges do not
+    /// chain), which keeps its position. Vertices with different file normals are never merged:
+    /// a mesh has one normal per vertex, and a seam with two normals is a hard edge. Must not be
+    /// NaN or infinite.
+    float weldDistance = -1.0f;
+};
+
+/// Reads a triangle mesh from an OBJ, PLY (ASCII or binary), OFF or STL (ASCII or binary) file,
+/// chosen by the file's extension and checked against its content.
+///
+/// Every accepted face is the face the file wrote: polygons are split into a fan of triangles
+/// from their first vertex (exact for convex polygons), nothing else is changed, and no other
+/// file is opened (OBJ materials and texture coordinates are ignored). The file's vertex normals
+/// are kept when it has them for every vertex. Cost is linear in the file's size.
+///
+/// Vertices: mesh vertex i is the file's vertex i, with these exceptions. OBJ gives normals to
+/// face corners: when every corner has one, each distinct (position, normal) pair becomes a
+/// vertex, in order of first use, and positions no face uses are dropped (they have no normal);
+/// when only some corners have one, the file's normals are dropped. STL has no shared vertices:
+/// its corners are merged where their positions are identical. Then LoadOptions::weldDistance.
+/// Zero-length normals are errors; STL facet normals are ignored.
+///
+/// Throws Error naming the file, the line (or byte offset) and what is wrong for anything
+/// malformed: bad or non-finite numbers, indices out of range or 0 (OBJ counts from 1; negative
+/// OBJ indices count back from the last vertex and are valid), faces with fewer than 3 vertices,
+/// truncated lines or records, empty files, binary garbage, content that is not the format the
+/// name says, or a file that cannot be read. A file without faces is an error too.
+/// docs/robustness.md lists every bad input tried and the message it gets.
+BSNORMAL_API Mesh loadMesh(const std::filesystem::path& path, const LoadOptions& options = {});
 
 }  // namespace bsnormal

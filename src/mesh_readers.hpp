@@ -1,0 +1,69 @@
+#pragma once
+// The mesh file readers: each parses one format from bytes in memory (so that a fuzzer needs no
+// files) and throws Error naming `name` and the line or byte offset of what is wrong.
+
+#include <bsnormal/mesh.hpp>
+
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace bsnormal::detail {
+
+enum class MeshFormat : std::uint8_t { Obj, Ply, Off, Stl };
+
+/// What loadMesh does once it has the file's bytes: checks that they are `format`, reads them,
+/// rejects a mesh without faces and welds as `options` says.
+Mesh parseMesh(std::string_view bytes, MeshFormat format, const std::string& name, const LoadOptions& options);
+
+/// The readers, as parseMesh calls them: the bytes are not empty. They return what the file
+/// says (STL corners merged by identical position), possibly without faces.
+Mesh readObj(std::string_view bytes, const std::string& name);
+Mesh readPly(std::string_view bytes, const std::string& name);
+Mesh readOff(std::string_view bytes, const std::string& name);
+Mesh readStl(std::string_view bytes, const std::string& name);
+
+/// Merges vertices within `distance` (>= 0, finite) as LoadOptions::weldDistance describes;
+/// removes the merged ones and renumbers the triangles. Expected linear time.
+void weldVertices(Mesh& mesh, float distance);
+
+/// The most vertices and triangles a mesh may have: indices are 32-bit.
+inline constexpr std::uint64_t kMaxElements = 0xffffffffu;
+
+/// Messages: "bsnormal: <name>: <what>", "bsnormal: <name>:<line>: <what>",
+/// "bsnormal: <name>: byte <offset>: <what>".
+[[noreturn]] void failFile(const std::string& name, const std::string& what);
+[[noreturn]] void failLine(const std::string& name, std::size_t line, const std::string& what);
+[[noreturn]] void failByte(const std::string& name, std::size_t offset, const std::string& what);
+
+/// A token from the file for a message: in quotes, shortened when long, unprintable bytes as \xNN.
+std::string quote(std::string_view token);
+/// "0x0a".
+std::string hexByte(unsigned char byte);
+
+/// A hash for keys that come from the file, mixed with a per-process random seed: a crafted file
+/// cannot know which keys collide, so hash tables over its data stay linear time.
+struct SeededHash {
+    template <std::size_t N>
+    std::size_t operator()(const std::array<std::uint64_t, N>& words) const noexcept {
+        std::uint64_t h = seed();
+        for (const std::uint64_t w : words) h = mix(h ^ w);
+        return static_cast<std::size_t>(h);
+    }
+    static std::uint64_t seed() noexcept;
+    /// The splitmix64 finalizer: every input bit affects every output bit.
+    static std::uint64_t mix(std::uint64_t x) noexcept {
+        x += 0x9e3779b97f4a7c15u;
+        x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+        x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+        return x ^ (x >> 31);
+    }
+};
+
+/// The bits of a float for a hash key, with -0 taken as +0 (they are the same position).
+inline std::uint64_t keyBits(float value) { return std::bit_cast<std::uint32_t>(value + 0.0f); }
+
+}  // namespace bsnormal::detail

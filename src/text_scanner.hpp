@@ -1,0 +1,164 @@
+#pragma once
+// Lines, tokens and numbers of the text mesh formats (OBJ, OFF, ASCII PLY and STL), strictly:
+// a number is the whole token, finite and in range, and every failure names file and line.
+
+#include "mesh_readers.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+namespace bsnormal::detail {
+
+enum class NumberError { None, Syntax, NotFinite, OutOfRange };
+
+/// Parses a whole token as a float: decimal or scientific, an optional leading '+'. NaN and
+/// infinity are NotFinite. A value beyond float's range is OutOfRange; one below the smallest
+/// float rounds to a denormal or zero (it is a valid number that float cannot resolve).
+inline NumberError parseFloat(std::string_view token, float& value) {
+    // std::from_chars takes no '+', and a second sign after it must still fail.
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+    const char* end = token.data() + token.size();
+    auto [ptr, ec] = std::from_chars(token.data(), end, value);
+    if (ec == std::errc::invalid_argument || ptr != end) return NumberError::Syntax;
+    if (ec == std::errc::result_out_of_range) {
+        // Either too large for float or too small: double tells which.
+        double wide = 0.0;
+        auto [wptr, wec] = std::from_chars(token.data(), end, wide);
+        if (wec != std::errc() || wptr != end || std::abs(wide) > double(std::numeric_limits<float>::max()))
+            return NumberError::OutOfRange;
+        value = static_cast<float>(wide);
+    }
+    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
+}
+
+/// As parseFloat, for double.
+inline NumberError parseDouble(std::string_view token, double& value) {
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+    const char* end = token.data() + token.size();
+    auto [ptr, ec] = std::from_chars(token.data(), end, value);
+    if (ec == std::errc::invalid_argument || ptr != end) return NumberError::Syntax;
+    if (ec == std::errc::result_out_of_range) return NumberError::OutOfRange;
+    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
+}
+
+/// Parses a whole token as a decimal integer with an optional sign.
+inline NumberError parseInteger(std::string_view token, std::int64_t& value) {
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
+    const char* end = token.data() + token.size();
+    auto [ptr, ec] = std::from_chars(token.data(), end, value);
+    if (ec == std::errc::invalid_argument || ptr != end) return NumberError::Syntax;
+    if (ec == std::errc::result_out_of_range) return NumberError::OutOfRange;
+    return NumberError::None;
+}
+
+/// "bad number 'abc' in vertex" and the like; `what` names the record.
+inline std::string describe(NumberError error, std::string_view token, std::string_view what) {
+    switch (error) {
+    case NumberError::Syntax:
+        return "bad number " + quote(token) + " in " + std::string(what);
+    case NumberError::NotFinite:
+        return quote(token) + " in " + std::string(what) + " is not a finite number";
+    case NumberError::OutOfRange:
+        return "number " + quote(token) + " in " + std::string(what) + " is out of range";
+    case NumberError::None:
+        break;
+    }
+    return {};
+}
+
+/// The whitespace-separated tokens of one line.
+class Tokens {
+public:
+    explicit Tokens(std::string_view line) : rest_(line) {}
+
+    /// The next token, or false when the line has no more.
+    bool next(std::string_view& token) {
+        skipBlanks();
+        if (rest_.empty()) return false;
+        std::size_t n = 0;
+        while (n < rest_.size() && rest_[n] != ' ' && rest_[n] != '\t') ++n;
+        token = rest_.substr(0, n);
+        rest_.remove_prefix(n);
+        return true;
+    }
+    bool atEnd() {
+        skipBlanks();
+        return rest_.empty();
+    }
+    /// The unread rest of the line, from its next token on.
+    std::string_view rest() {
+        skipBlanks();
+        return rest_;
+    }
+
+private:
+    void skipBlanks() {
+        while (!rest_.empty() && (rest_[0] == ' ' || rest_[0] == '\t')) rest_.remove_prefix(1);
+    }
+    std::string_view rest_;
+};
+
+/// Splits a text into lines, counting them for messages. Lines end at LF or CRLF. Any other
+/// control byte (NUL, a lone CR, ...) is an error: the file is binary, or not the text it claims.
+class TextLines {
+public:
+    TextLines(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+
+    /// Moves to the next line; false after the last one.
+    bool next() {
+        if (pos_ >= text_.size()) return false;
+        ++number_;
+        const std::size_t begin = pos_;
+        std::size_t end = begin;
+        while (end < text_.size() && text_[end] != '\n') {
+            const auto c = static_cast<unsigned char>(text_[end]);
+            if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f ||
+                (c == '\r' && end + 1 < text_.size() && text_[end + 1] != '\n'))
+                fail("unexpected byte " + hexByte(c) + " in a text file (binary data?)");
+            ++end;
+        }
+        pos_ = end < text_.size() ? end + 1 : end;
+        if (end > begin && text_[end - 1] == '\r') --end;
+        line_ = text_.substr(begin, end - begin);
+        return true;
+    }
+
+    std::string_view line() const { return line_; }
+    std::size_t number() const { return number_; }
+    /// Byte offset of the first byte after the current line.
+    std::size_t offset() const { return pos_; }
+    const std::string& name() const { return name_; }
+
+    [[noreturn]] void fail(const std::string& what) const { failLine(name_, number_, what); }
+
+    float toFloat(std::string_view token, std::string_view what) const {
+        float value = 0.0f;
+        if (const NumberError e = parseFloat(token, value); e != NumberError::None) fail(describe(e, token, what));
+        return value;
+    }
+    double toDouble(std::string_view token, std::string_view what) const {
+        double value = 0.0;
+        if (const NumberError e = parseDouble(token, value); e != NumberError::None) fail(describe(e, token, what));
+        return value;
+    }
+    std::int64_t toInteger(std::string_view token, std::string_view what) const {
+        std::int64_t value = 0;
+        if (const NumberError e = parseInteger(token, value); e != NumberError::None) fail(describe(e, token, what));
+        return value;
+    }
+
+private:
+    std::string_view text_;
+    const std::string& name_;
+    std::size_t pos_ = 0;
+    std::size_t number_ = 0;
+    std::string_view line_;
+};
+
+}  // namespace bsnormal::detail
