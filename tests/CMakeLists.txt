@@ -9,6 +9,7 @@ add_executable(bsnormal_tests
     normal_field_hard_cases_test.cpp
     normal_field_invariance_test.cpp
     load_mesh_test.cpp
+    real_meshes_test.cpp
     suite_test.cpp)
 target_link_libraries(bsnormal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2)
 catch_discover_tests(bsnormal_tests)
