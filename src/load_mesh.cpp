@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <random>
@@ -30,6 +31,12 @@ void failByte(const std::string& name, std::size_t offset, const std::string& wh
 std::string hexByte(unsigned char byte) {
     const char* digits = "0123456789abcdef";
     return {'0', 'x', digits[byte >> 4], digits[byte & 15]};
+}
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", value);
+    return text;
 }
 
 std::string quote(std::string_view token) {
@@ -204,7 +211,8 @@ std::optional<MeshFormat> recognize(std::string_view bytes) {
 
 Mesh parseMesh(std::string_view bytes, MeshFormat format, const std::string& name, const LoadOptions& options) {
     if (!std::isfinite(options.weldDistance))
-        throw Error("bsnormal: LoadOptions::weldDistance must be finite, got " + std::to_string(options.weldDistance));
+        throw Error("bsnormal: LoadOptions::weldDistance must be finite, got " +
+                    detail::formatNumber(options.weldDistance));
     if (bytes.empty()) failFile(name, "empty file");
     if (const auto actual = recognize(bytes); actual && *actual != format)
         failFile(name, std::string("the file is ") + formatName(*actual) + ", not " + formatName(format) +

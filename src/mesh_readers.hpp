@@ -43,6 +43,8 @@ inline constexpr std::uint64_t kMaxElements = 0xffffffffu;
 std::string quote(std::string_view token);
 /// "0x0a".
 std::string hexByte(unsigned char byte);
+/// A value for a message, shortest form: "1e+300", "nan", "-inf", "0.25".
+std::string formatNumber(double value);
 
 /// A hash for keys that come from the file, mixed with a per-process random seed: a crafted file
 /// cannot know which keys collide, so hash tables over its data stay linear time.

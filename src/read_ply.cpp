@@ -335,10 +335,10 @@ template <class Source>
 float coordinate(Source& source, double value, const char* what, std::uint64_t vertex) {
     if (!std::isfinite(value))
         source.fail(std::string(what) + " of vertex " + std::to_string(vertex) + " is not finite (" +
-                    std::to_string(value) + ")");
+                    formatNumber(value) + ")");
     if (std::abs(value) > double(std::numeric_limits<float>::max()))
         source.fail(std::string(what) + " of vertex " + std::to_string(vertex) + " is out of float range (" +
-                    std::to_string(value) + ")");
+                    formatNumber(value) + ")");
     return static_cast<float>(value);
 }
 

@@ -51,7 +51,7 @@ Mesh readBinary(std::string_view bytes, const std::string& name) {
                 if (!std::isfinite(p[a]))
                     failByte(name, at,
                              "vertex " + std::to_string(k) + " of triangle " + std::to_string(t) + " is not finite (" +
-                                 std::to_string(p[a]) + ")");
+                                 formatNumber(p[a]) + ")");
             }
             mesh.positions.push_back(p);
         }

@@ -412,7 +412,7 @@ TEST_CASE("loadMesh PLY: ASCII records are one per line, checked value by value"
         "property double z\n" +
         faces1;
     checkLineError("range.ply", doubles + "0 0 0\n1e300 0 0\n1 1 0\n3 0 1 2\n", 11,
-                   "position of vertex 1 is out of float range");
+                   "position of vertex 1 is out of float range (1e+300)");
 }
 
 TEST_CASE("loadMesh PLY: binary errors give the byte offset", "[load][ply][bad input]") {
@@ -611,7 +611,7 @@ TEST_CASE("loadMesh: only regular files are opened", "[load][bad input]") {
 TEST_CASE("loadMesh: weldDistance must be finite", "[load][bad input]") {
     for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()})
         CHECK_THROWS_WITH(loadText("weld.obj", kSquare + "f 1 2 3\n", {bad}),
-                          Contains("LoadOptions::weldDistance must be finite"));
+                          Contains("LoadOptions::weldDistance must be finite, got "));
 }
 
 // ---- Welding ----
