@@ -1,4 +1,5 @@
 find_package(Catch2 2 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 include(Catch)
 
 # Public-API tests: only what a user can see.
@@ -10,8 +11,9 @@ add_executable(bsnormal_tests
     normal_field_invariance_test.cpp
     load_mesh_test.cpp
     real_meshes_test.cpp
+    concurrency_test.cpp
     suite_test.cpp)
-target_link_libraries(bsnormal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2)
+target_link_libraries(bsnormal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2 Threads::Threads)
 catch_discover_tests(bsnormal_tests)
 
 # The shared test meshes live beside the repository (<root>/../shared). The tests that read them
