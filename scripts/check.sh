@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The test command: install the dependencies, build everything, run every test.
-# Usage: scripts/check.sh [build-dir]   (default: build/check)
+# The test command: install the dependencies, build everything, run every test, then the
+# robustness checks (sanitizer builds and fuzzers: scripts/check-robustness.sh).
+# Usage: scripts/check.sh [build-dir]   (default: build/check; the robustness builds go to
+# <build-dir>-robustness)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/check}
@@ -11,3 +13,5 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+"$root/scripts/check-robustness.sh" "$build-robustness"

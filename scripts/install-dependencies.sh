@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs bsnormal's build and test dependencies from Debian 12's archive (skips what is there).
 set -euo pipefail
-packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev)
+# clang and libclang-rt-14-dev: the sanitizer and libFuzzer builds of scripts/check-robustness.sh.
+packages=(cmake g++ make libglm-dev libopenmesh-dev catch2 libbenchmark-dev clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
