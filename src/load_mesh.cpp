@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <random>
 #include <unordered_map>
@@ -255,8 +256,15 @@ detail::MeshFormat formatOf(const std::filesystem::path& path, const std::string
 }
 
 // The whole file. Only a regular file is opened: a device, FIFO or directory could block, never
-// end (/dev/zero) or hold nothing a mesh is.
-std::string readFile(const std::filesystem::path& path, const std::string& name) {
+// end (/dev/zero) or hold nothing a mesh is. The buffer is not zero-filled first: for a large
+// file, touching its pages twice costs more than the parse.
+struct FileBytes {
+    std::unique_ptr<char[]> data;
+    std::size_t size = 0;
+    std::string_view view() const { return {data.get(), size}; }
+};
+
+FileBytes readFile(const std::filesystem::path& path, const std::string& name) {
     std::error_code error;
     const auto status = std::filesystem::status(path, error);
     if (error) detail::failFile(name, "cannot read the file (" + error.message() + ")");
@@ -265,13 +273,14 @@ std::string readFile(const std::filesystem::path& path, const std::string& name)
     if (error) detail::failFile(name, "cannot read the file (" + error.message() + ")");
     std::ifstream in(path, std::ios::binary);
     if (!in) detail::failFile(name, "cannot open the file");
-    std::string bytes;
+    FileBytes bytes;
     try {
-        bytes.resize(size);
-    } catch (const std::exception&) {
+        bytes.data = std::make_unique_for_overwrite<char[]>(std::size_t(size));
+    } catch (const std::bad_alloc&) {
         detail::failFile(name, "the file (" + std::to_string(size) + " bytes) does not fit in memory");
     }
-    in.read(bytes.data(), std::streamsize(size));
+    bytes.size = std::size_t(size);
+    in.read(bytes.data.get(), std::streamsize(size));
     if (std::uintmax_t(in.gcount()) != size || in.peek() != std::char_traits<char>::eof())
         detail::failFile(name, "the file changed while it was read");
     return bytes;
@@ -282,7 +291,8 @@ std::string readFile(const std::filesystem::path& path, const std::string& name)
 Mesh loadMesh(const std::filesystem::path& path, const LoadOptions& options) {
     const std::string name = path.string();
     const detail::MeshFormat format = formatOf(path, name);
-    return detail::parseMesh(readFile(path, name), format, name, options);
+    const FileBytes bytes = readFile(path, name);
+    return detail::parseMesh(bytes.view(), format, name, options);
 }
 
 }  // namespace bsnormal

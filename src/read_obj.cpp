@@ -158,7 +158,7 @@ private:
 
     // OBJ indices count from 1; negative ones count back from the last element read so far.
     std::uint32_t resolve(std::string_view token, std::size_t defined, const char* kind, const char* plural) {
-        const std::int64_t index = lines_.toInteger(token, std::string(kind) + " index of face");
+        const std::int64_t index = lines_.toInteger(token, [&] { return std::string(kind) + " index of face"; });
         if (index == 0) lines_.fail(std::string(kind) + " index 0 in face: OBJ indices start at 1");
         const std::int64_t zeroBased = index > 0 ? index - 1 : std::int64_t(defined) + index;
         if (zeroBased < 0 || zeroBased >= std::int64_t(defined))

@@ -80,20 +80,20 @@ private:
         float value[6];
         int count = 0;
         std::string_view token;
-        const std::string what = "vertex " + std::to_string(v);
+        const auto what = [v] { return "vertex " + std::to_string(v); };
         while (tokens_.next(token)) {
             if (count == expected)
-                lines_.fail(what + " has more than " + std::to_string(expected) + " numbers (" + quote(token) + ")");
+                lines_.fail(what() + " has more than " + std::to_string(expected) + " numbers (" + quote(token) + ")");
             value[count++] = lines_.toFloat(token, what);
         }
         if (count < expected)
-            lines_.fail("truncated line: " + what + " has " + std::to_string(count) + " numbers, " +
+            lines_.fail("truncated line: " + what() + " has " + std::to_string(count) + " numbers, " +
                         std::to_string(expected) + " expected");
         mesh.positions.push_back({value[0], value[1], value[2]});
         if (!hasNormals_) return;
         const glm::vec3 normal(value[3], value[4], value[5]);
         const double x = normal.x, y = normal.y, z = normal.z;
-        if (x * x + y * y + z * z == 0.0) lines_.fail("normal of " + what + " has zero length");
+        if (x * x + y * y + z * z == 0.0) lines_.fail("normal of " + what() + " has zero length");
         mesh.normals.push_back(normal);
     }
 
@@ -101,19 +101,19 @@ private:
         if (!nextContent())
             failFile(lines_.name(), "truncated: the file ends after " + std::to_string(f) + " of " +
                                         std::to_string(faceCount_) + " faces");
-        const std::string what = "face " + std::to_string(f);
+        const auto what = [f] { return "face " + std::to_string(f); };
         std::string_view token;
         tokens_.next(token);
-        const std::int64_t n = lines_.toInteger(token, "vertex count of " + what);
-        if (n < 3) lines_.fail(what + " has " + std::string(token) + " vertices, at least 3 needed");
+        const std::int64_t n = lines_.toInteger(token, [&] { return "vertex count of " + what(); });
+        if (n < 3) lines_.fail(what() + " has " + std::string(token) + " vertices, at least 3 needed");
         std::uint32_t first = 0, previous = 0;
         for (std::int64_t k = 0; k < n; ++k) {
             if (!tokens_.next(token))
-                lines_.fail("truncated line: " + what + " has " + std::to_string(k) + " of its " + std::to_string(n) +
+                lines_.fail("truncated line: " + what() + " has " + std::to_string(k) + " of its " + std::to_string(n) +
                             " vertex indices");
-            const std::int64_t index = lines_.toInteger(token, "vertex index of " + what);
+            const std::int64_t index = lines_.toInteger(token, [&] { return "vertex index of " + what(); });
             if (index < 0 || std::uint64_t(index) >= vertexCount_)
-                lines_.fail(what + " refers to vertex " + std::string(token) + ", but the file has " +
+                lines_.fail(what() + " refers to vertex " + std::string(token) + ", but the file has " +
                             std::to_string(vertexCount_) + " vertices");
             const auto v = static_cast<std::uint32_t>(index);
             if (k == 0) first = v;
@@ -125,11 +125,11 @@ private:
         }
         int colors = 0;
         while (tokens_.next(token)) {
-            lines_.toFloat(token, "color of " + what);
+            lines_.toFloat(token, [&] { return "color of " + what(); });
             ++colors;
         }
         if (colors == 2 || colors > 4)
-            lines_.fail(what + " has " + std::to_string(colors) +
+            lines_.fail(what() + " has " + std::to_string(colors) +
                         " numbers after its indices (a color of 1, 3 or 4 numbers expected)");
     }
 

@@ -302,13 +302,13 @@ public:
 
     double scalar(Type type, std::string_view property) {
         std::string_view token;
-        const std::string what = "property " + std::string(property) + " of " + record();
-        if (!tokens_.next(token)) lines_.fail("truncated line: " + what + " is missing");
+        const auto what = [&] { return "property " + std::string(property) + " of " + record(); };
+        if (!tokens_.next(token)) lines_.fail("truncated line: " + what() + " is missing");
         if (type == Type::Float32) return lines_.toFloat(token, what);
         if (type == Type::Float64) return lines_.toDouble(token, what);
         const std::int64_t value = lines_.toInteger(token, what);
         if (double(value) < info(type).min || double(value) > info(type).max)
-            lines_.fail("number " + quote(token) + " in " + what + " is out of range for " +
+            lines_.fail("number " + quote(token) + " in " + what() + " is out of range for " +
                         std::string(info(type).name));
         return double(value);
     }

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -105,7 +106,8 @@ private:
 };
 
 /// Splits a text into lines, counting them for messages. Lines end at LF or CRLF. Any other
-/// control byte (NUL, a lone CR, ...) is an error: the file is binary, or not the text it claims.
+/// control byte but tab (NUL, a lone CR, ...) is an error: the file is binary, or not the text
+/// it claims to be.
 class TextLines {
 public:
     TextLines(std::string_view text, const std::string& name) : text_(text), name_(name) {}
@@ -115,17 +117,21 @@ public:
         if (pos_ >= text_.size()) return false;
         ++number_;
         const std::size_t begin = pos_;
-        std::size_t end = begin;
-        while (end < text_.size() && text_[end] != '\n') {
-            const auto c = static_cast<unsigned char>(text_[end]);
-            if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f ||
-                (c == '\r' && end + 1 < text_.size() && text_[end + 1] != '\n'))
-                fail("unexpected byte " + hexByte(c) + " in a text file (binary data?)");
-            ++end;
-        }
-        pos_ = end < text_.size() ? end + 1 : end;
+        const std::size_t newline = text_.find('\n', begin);
+        std::size_t end = newline == std::string_view::npos ? text_.size() : newline;
+        pos_ = newline == std::string_view::npos ? end : end + 1;
         if (end > begin && text_[end - 1] == '\r') --end;
         line_ = text_.substr(begin, end - begin);
+        // One branch-free pass (the compiler vectorizes it); the culprit is looked up only then.
+        std::size_t bad = 0;
+        for (const char ch : line_) {
+            const auto c = static_cast<unsigned char>(ch);
+            bad += ((c < 0x20) & (c != '\t')) | (c == 0x7f);
+        }
+        if (bad != 0)
+            for (const char ch : line_)
+                if (const auto c = static_cast<unsigned char>(ch); (c < 0x20 && c != '\t') || c == 0x7f)
+                    fail("unexpected byte " + hexByte(c) + " in a text file (binary data?)");
         return true;
     }
 
@@ -137,23 +143,36 @@ public:
 
     [[noreturn]] void fail(const std::string& what) const { failLine(name_, number_, what); }
 
-    float toFloat(std::string_view token, std::string_view what) const {
+    /// The token as a number, or a failure naming `what` the number is in: a string, or a
+    /// function that makes one, so that a message costs nothing until it is needed.
+    template <class What>
+    float toFloat(std::string_view token, const What& what) const {
         float value = 0.0f;
-        if (const NumberError e = parseFloat(token, value); e != NumberError::None) fail(describe(e, token, what));
+        if (const NumberError e = parseFloat(token, value); e != NumberError::None)
+            fail(describe(e, token, text(what)));
         return value;
     }
-    double toDouble(std::string_view token, std::string_view what) const {
+    template <class What>
+    double toDouble(std::string_view token, const What& what) const {
         double value = 0.0;
-        if (const NumberError e = parseDouble(token, value); e != NumberError::None) fail(describe(e, token, what));
+        if (const NumberError e = parseDouble(token, value); e != NumberError::None)
+            fail(describe(e, token, text(what)));
         return value;
     }
-    std::int64_t toInteger(std::string_view token, std::string_view what) const {
+    template <class What>
+    std::int64_t toInteger(std::string_view token, const What& what) const {
         std::int64_t value = 0;
-        if (const NumberError e = parseInteger(token, value); e != NumberError::None) fail(describe(e, token, what));
+        if (const NumberError e = parseInteger(token, value); e != NumberError::None)
+            fail(describe(e, token, text(what)));
         return value;
     }
 
 private:
+    static std::string text(std::string_view what) { return std::string(what); }
+    template <class F>
+    requires std::invocable<const F&>
+    static std::string text(const F& what) { return what(); }
+
     std::string_view text_;
     const std::string& name_;
     std::size_t pos_ = 0;

@@ -155,7 +155,7 @@ TEST_CASE("loadMesh OBJ: a 100000-vertex polygon loads in linear time", "[load][
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(mesh.triangles.size() == n - 2);
     CHECK(mesh.triangles.back() == glm::uvec3(0, n - 2, n - 1));
-    CHECK(seconds < 2.0);  // about 0.05 s; OpenMesh's quadratic reader took 2.5 s
+    CHECK(seconds < 2.0);  // 0.03 to 0.04 s here; OpenMesh's quadratic reader took 2.5 s
 }
 
 TEST_CASE("loadMesh OBJ: one very long line costs its length, loaded or rejected", "[load][obj][cost]") {
@@ -169,7 +169,7 @@ TEST_CASE("loadMesh OBJ: one very long line costs its length, loaded or rejected
     while (face.size() < length) face += " 1 2 3 4";
     CHECK(loadText("long_face.obj", face + "\n").triangles.size() == (face.size() - kSquare.size() - 1) / 2 - 2);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(seconds < 10.0);  // about 1 s in a release build
+    CHECK(seconds < 10.0);  // under 1 s in a release build
 }
 
 // ---- OBJ: what is rejected ----
