@@ -13,7 +13,6 @@
 #include <memory>
 #include <optional>
 #include <random>
-#include <unordered_map>
 #include <vector>
 
 namespace bsnormal {
@@ -95,22 +94,27 @@ void weldVertices(Mesh& mesh, float distance) {
     const std::size_t n = mesh.positions.size();
     const bool hasNormals = !mesh.normals.empty();
     const double d = distance;
-    std::unordered_map<WeldKey, std::uint32_t, SeededHash> firstInCell;  // -> first kept vertex
-    firstInCell.reserve(n);
-    std::vector<std::uint32_t> nextInCell(n, kNone);
-    std::vector<std::uint32_t> keptAs(n, kNone);  // index of each vertex's kept vertex
-
-    auto cellOf = [&](const glm::vec3& p, double cell[3]) {
-        for (int a = 0; a < 3; ++a) cell[a] = d > 0.0 ? std::floor(double(p[a]) / d) : double(p[a]);
+    auto cellOf = [&](std::uint32_t v, double cell[3]) {
+        for (int a = 0; a < 3; ++a)
+            cell[a] = d > 0.0 ? std::floor(double(mesh.positions[v][a]) / d) : double(mesh.positions[v][a]);
     };
+    auto keyOf = [&](std::uint32_t v) {
+        double cell[3];
+        cellOf(v, cell);
+        return weldKey(cell, hasNormals ? &mesh.normals[v] : nullptr);
+    };
+    IdTable firstInCell(n);                           // the first kept vertex of each occupied cell
+    std::vector<std::uint32_t> nextInCell(n, kNone);  // the next kept vertex in the same cell
+    std::vector<std::uint32_t> keptAs(n, kNone);      // each vertex's kept vertex
+
     for (std::uint32_t v = 0; v < n; ++v) {
         const glm::dvec3 p(mesh.positions[v]);
         const glm::vec3* normal = hasNormals ? &mesh.normals[v] : nullptr;
         double cell[3];
-        cellOf(mesh.positions[v], cell);
+        cellOf(v, cell);
         std::uint32_t best = kNone;
         if (d == 0.0) {
-            if (const auto at = firstInCell.find(weldKey(cell, normal)); at != firstInCell.end()) best = at->second;
+            best = firstInCell.find(weldKey(cell, normal), keyOf);
         } else {
             // The neighbour cells; far from the origin cell +- 1 may round to the cell itself.
             double around[3][3];
@@ -124,9 +128,8 @@ void weldVertices(Mesh& mesh, float distance) {
                 for (int j = 0; j < count[1]; ++j)
                     for (int k = 0; k < count[2]; ++k) {
                         const double neighbour[3] = {around[0][i], around[1][j], around[2][k]};
-                        const auto at = firstInCell.find(weldKey(neighbour, normal));
-                        if (at == firstInCell.end()) continue;
-                        for (std::uint32_t q = at->second; q != kNone; q = nextInCell[q]) {
+                        for (std::uint32_t q = firstInCell.find(weldKey(neighbour, normal), keyOf); q != kNone;
+                             q = nextInCell[q]) {
                             const glm::dvec3 e = glm::dvec3(mesh.positions[q]) - p;
                             if (e.x * e.x + e.y * e.y + e.z * e.z <= d * d) best = std::min(best, q);
                         }
@@ -137,9 +140,11 @@ void weldVertices(Mesh& mesh, float distance) {
             continue;
         }
         keptAs[v] = v;
-        const auto [at, added] = firstInCell.try_emplace(weldKey(cell, normal), v);
-        if (!added) {  // append, so that a cell's list stays in vertex order
-            std::uint32_t last = at->second;
+        const WeldKey key = weldKey(cell, normal);
+        if (const std::uint32_t first = firstInCell.find(key, keyOf); first == kNone) {
+            firstInCell.insert(key, v);
+        } else {  // append, so that a cell's list stays in vertex order
+            std::uint32_t last = first;
             while (nextInCell[last] != kNone) last = nextInCell[last];
             nextInCell[last] = v;
         }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace bsnormal::detail {
 
@@ -63,6 +64,35 @@ struct SeededHash {
         x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
         return x ^ (x >> 31);
     }
+};
+
+/// A hash set of 32-bit ids (of vertices, say) whose keys are computed from the ids when needed,
+/// so that it holds nothing but the ids: 8 to 16 bytes per entry, no allocation per entry. Open
+/// addressing with linear probing, sized once for at most `capacity` entries (load <= 1/2).
+class IdTable {
+public:
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;
+
+    explicit IdTable(std::size_t capacity)
+        : slots_(std::bit_ceil(2 * capacity + 2), kEmpty), mask_(slots_.size() - 1) {}
+
+    /// The id whose key is `key`, or kEmpty; `keyOf(id)` is an id's key.
+    template <class Key, class KeyOf>
+    std::uint32_t find(const Key& key, const KeyOf& keyOf) const {
+        for (std::size_t i = SeededHash{}(key)&mask_;; i = (i + 1) & mask_)
+            if (slots_[i] == kEmpty || keyOf(slots_[i]) == key) return slots_[i];
+    }
+    /// Adds `id` with key `key`, which must not be in the table yet.
+    template <class Key>
+    void insert(const Key& key, std::uint32_t id) {
+        std::size_t i = SeededHash{}(key)&mask_;
+        while (slots_[i] != kEmpty) i = (i + 1) & mask_;
+        slots_[i] = id;
+    }
+
+private:
+    std::vector<std::uint32_t> slots_;
+    std::size_t mask_;
 };
 
 /// The bits of a float for a hash key, with -0 taken as +0 (they are the same position).

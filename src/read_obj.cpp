@@ -7,7 +7,6 @@
 #include "text_scanner.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 #include <vector>
 
 namespace bsnormal::detail {
@@ -182,31 +181,37 @@ private:
     // Normals belong to corners in OBJ, to vertices in a Mesh: one vertex per distinct
     // (position, normal value) pair, numbered in order of first use.
     Mesh withFileNormals() const {
-        std::unordered_map<std::array<std::uint64_t, 2>, std::uint32_t, SeededHash> firstWithValue;
-        firstWithValue.reserve(normals_.size());
+        auto valueKey = [&](std::uint32_t i) {
+            const glm::vec3& n = normals_[i];
+            return std::array<std::uint64_t, 2>{keyBits(n.x) | keyBits(n.y) << 32, keyBits(n.z)};
+        };
+        IdTable firstWithValue(normals_.size());
         std::vector<std::uint32_t> normalId(normals_.size());
         for (std::uint32_t i = 0; i < normals_.size(); ++i) {
-            const glm::vec3& n = normals_[i];
-            const std::array<std::uint64_t, 2> key{keyBits(n.x) | keyBits(n.y) << 32, keyBits(n.z)};
-            normalId[i] = firstWithValue.try_emplace(key, i).first->second;
+            normalId[i] = firstWithValue.find(valueKey(i), valueKey);
+            if (normalId[i] == IdTable::kEmpty) firstWithValue.insert(valueKey(i), normalId[i] = i);
         }
 
         Mesh mesh;
         mesh.triangles.resize(triangles_.size());
-        std::unordered_map<std::array<std::uint64_t, 1>, std::uint32_t, SeededHash> vertexOf;
-        vertexOf.reserve(positions_.size());
+        std::vector<std::array<std::uint64_t, 1>> pairOf;  // of each new vertex: position << 32 | normal
+        auto pairKey = [&](std::uint32_t v) { return pairOf[v]; };
+        IdTable vertexOf(3 * triangles_.size());
         for (std::size_t t = 0; t < triangles_.size(); ++t)
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t p = triangles_[t][k], n = normalId[cornerNormals_[t][k]];
-                const auto [at, added] =
-                    vertexOf.try_emplace({std::uint64_t(p) << 32 | n}, std::uint32_t(mesh.positions.size()));
-                if (added) {
+                const std::array<std::uint64_t, 1> key{std::uint64_t(p) << 32 | n};
+                std::uint32_t v = vertexOf.find(key, pairKey);
+                if (v == IdTable::kEmpty) {
                     if (mesh.positions.size() == kMaxElements)
                         failFile(lines_.name(), "more than 4294967295 distinct (vertex, normal) pairs");
+                    v = std::uint32_t(mesh.positions.size());
+                    pairOf.push_back(key);
+                    vertexOf.insert(key, v);
                     mesh.positions.push_back(positions_[p]);
                     mesh.normals.push_back(normals_[n]);
                 }
-                mesh.triangles[t][k] = at->second;
+                mesh.triangles[t][k] = v;
             }
         return mesh;
     }
