@@ -15,20 +15,21 @@ common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_INSTALL=OFF)
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TSAN_OPTIONS=halt_on_error=1
 
-echo "== ASan + UBSan: the test suite"
+echo "== ASan + UBSan: the test suite (${SECONDS} s in this script so far)"
 cmake -S "$root" -B "$out/asan" "${common[@]}" \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake --build "$out/asan" -j "$jobs"
 # The package tests build a consumer project without these flags: they are the default build's.
 ctest --test-dir "$out/asan" --output-on-failure -j "$jobs" -E '^package\.'
 
-echo "== TSan: evaluation from several threads"
+echo "== TSan: evaluation from several threads (${SECONDS} s so far)"
 cmake -S "$root" -B "$out/tsan" "${common[@]}" -DCMAKE_CXX_FLAGS="-fsanitize=thread"
 cmake --build "$out/tsan" -j "$jobs" --target bsnormal_tests
 "$out/tsan/tests/bsnormal_tests" "[concurrency]"
 
-echo "== libFuzzer: corpus replay and ${seconds} s of fuzzing per target"
+echo "== libFuzzer: corpus replay and ${seconds} s of fuzzing per target (${SECONDS} s so far)"
 cmake -S "$root" -B "$out/fuzz" "${common[@]}" -DBSNORMAL_BUILD_TESTS=OFF \
     -DBSNORMAL_BUILD_FUZZERS=ON -DBSNORMAL_FUZZ_SECONDS="$seconds"
 cmake --build "$out/fuzz" -j "$jobs"
 ctest --test-dir "$out/fuzz" --output-on-failure -j "$jobs"
+echo "== robustness checks passed in ${SECONDS} s"

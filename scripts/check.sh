@@ -13,5 +13,6 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+echo "== default build and tests passed in ${SECONDS} s"
 
 "$root/scripts/check-robustness.sh" "$build-robustness"
