@@ -9,6 +9,8 @@ option(BSNORMAL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(BSNORMAL_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(BSNORMAL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(BSNORMAL_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(BSNORMAL_BUILD_FUZZERS "Build the libFuzzer targets (clang; instruments the library)" OFF)
+set(BSNORMAL_FUZZ_SECONDS 30 CACHE STRING "How long each fuzzer's ctest run lasts")
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -19,10 +21,16 @@ find_package(glm 0.9.9 CONFIG REQUIRED)
 include(GenerateExportHeader)
 include(GNUInstallDirs)
 
-# The data flow of a build, in order (see docs/method.md).
+# The data flow of a build, in order (see docs/method.md); after validate, the optional loader
+# (load_mesh, then one reader per format), which makes the Mesh a build starts from.
 add_library(bsnormal
     src/error.cpp
     src/validate.cpp
+    src/load_mesh.cpp
+    src/read_obj.cpp
+    src/read_ply.cpp
+    src/read_off.cpp
+    src/read_stl.cpp
     src/face_geometry.cpp
     src/topology.cpp
     src/creases.cpp
@@ -94,4 +102,8 @@ if(BSNORMAL_BUILD_BENCHMARKS)
 endif()
 if(BSNORMAL_BUILD_EXAMPLES)
     add_subdirectory(examples)
+endif()
+if(BSNORMAL_BUILD_FUZZERS)
+    enable_testing()
+    add_subdirectory(fuzz)
 endif()
