@@ -221,7 +221,8 @@ def main():
     w("## Accuracy and smoothness per surface")
     w("")
     w("Paper resolution. C0: largest jump across smooth edges (degrees); spread: largest disagreement at a")
-    w("vertex (degrees); kink as above.")
+    w("vertex (degrees); kink as above (Flat's is zero: its normal is constant inside each face and jumps at")
+    w("edges instead; the Loop rows are measured on the finer mesh, whose edges are shorter).")
     for family in families(rows):
         base = next(r for r in rows if r["family"] == family and r["level"] == 0)
         truth_kink = base["truth_kink"]
@@ -230,18 +231,16 @@ def main():
         w("")
         w("| regime | method | mean | p95 | max | C0 | spread | kink | ratio to Phong (mean / kink) |")
         w("|---|---|---|---|---|---|---|---|---|")
-        for regime in REGIMES:
-            p = pick(rows, family, 0, regime, "phong")
-            for method in METHODS:
-                if method == "flat" and regime != "uniform":
-                    continue
+        # Flat ignores vertex normals: one row, compared with the default regime's Phong.
+        for regime in ["any"] + REGIMES:
+            p = pick(rows, family, 0, DEFAULT if regime == "any" else regime, "phong")
+            for method in (["flat"] if regime == "any" else METHODS[1:]):
                 r = pick(rows, family, 0, regime, method)
                 if r is None:
                     continue
-                shown_regime = "any" if method == "flat" else regime
                 rt = ratio(r["mean_deg"], p["mean_deg"])[1] if p else "-"
                 kr = f"{r['kink'] / p['kink']:.2f}x" if p and p["kink"] > 1e-9 else "-"
-                w(f"| {shown_regime} | {LABEL[method]} | {fmt(r['mean_deg'])} | {fmt(r['p95_deg'])} | {fmt(r['max_deg'])} | "
+                w(f"| {regime} | {LABEL[method]} | {fmt(r['mean_deg'])} | {fmt(r['p95_deg'])} | {fmt(r['max_deg'])} | "
                   f"{fmt(r['c0_deg'], 4)} | {fmt(r['spread_deg'], 4)} | {fmt(r['kink'])} | {rt} / {kr} |")
     w("")
 
