@@ -321,11 +321,15 @@ def main():
     fig, axes = plt.subplots(rows_n, cols, figsize=(4.2 * cols, 3.4 * rows_n), squeeze=False)
     colors = {"flat": "#888888", "phong": "#1f77b4", "bspline": "#d62728", "pn": "#2ca02c", "loop1": "#9467bd", "loop2": "#8c564b"}
     for ax, family in zip(axes.flat, plot_families):
+        values = []
         for method in METHODS:
             r = pick(rows, family, 0, DEFAULT, method)
             if r is None:
                 continue
-            ax.scatter(r["ns_per_eval"], max(r["mean_deg"], 1e-5), color=colors[method], s=40, label=LABEL[method], zorder=3)
+            values.append(max(r["mean_deg"], 1e-5))
+            ax.scatter(r["ns_per_eval"], values[-1], color=colors[method], s=40, label=LABEL[method], zorder=3)
+        if values and max(values) < 3 * min(values):  # all alike (the cone): show a readable range
+            ax.set_ylim(min(values) / 3, max(values) * 3)
         name = next(r["surface"] for r in rows if r["family"] == family and r["level"] == 0)
         ax.set_title(name, fontsize=10)
         ax.set_xlabel("ns per evaluation")
@@ -344,7 +348,10 @@ def main():
     w("![speed against error](results/speed_vs_error.png)")
     w("")
     w("Each panel: one surface at the paper's resolution, angle-weighted normals; x: ns per evaluation on the")
-    w("suite's mesh, y: mean error (log scale; exact results drawn at 1e-5).")
+    w("suite's mesh, y: mean error (log scale; exact results drawn at 1e-5). Loop subdivision's evaluation is")
+    w("Phong's on a finer mesh, so its cost shows in build time and memory (table above) and in tracing the")
+    w("finer mesh ([paper tables](paper/tables.md)), not here. On the cone, whose side faces share no edge")
+    w("(its apex is a crease), every vertex-normal method reduces to the same per-face blend.")
     w("")
 
     # ---- Misses -----------------------------------------------------------------------------------
