@@ -9,12 +9,16 @@ find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 file(READ scenes/default.scene DEFAULT_SCENE)
 file(READ scenes/stage.scene STAGE_SCENE)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scenes/default.scene scenes/stage.scene)
+# The scenes' mesh files (models/) are read at run time: from the install tree, else from here.
+set(SOURCE_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(INSTALLED_DATA_DIR ${CMAKE_INSTALL_DATADIR}/bsnormal/render)
 configure_file(builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
 
 # Everything but main(), so that the tests can reach it.
 add_library(bsn_render_core STATIC
     method.cpp
     scene.cpp
+    seams.cpp
     scene_mesh.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp
     geometry.cpp
@@ -41,6 +45,7 @@ add_executable(bsn-render main.cpp)
 target_link_libraries(bsn-render PRIVATE bsn_render_core)
 if(BSNORMAL_INSTALL)
     install(TARGETS bsn-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    install(DIRECTORY scenes models DESTINATION ${INSTALLED_DATA_DIR})
 endif()
 
 if(BSNORMAL_BUILD_TESTS)
@@ -54,7 +59,9 @@ if(BSNORMAL_BUILD_TESTS)
         tests/image_test.cpp
         tests/geometry_test.cpp
         tests/tracer_test.cpp
-        tests/cli_test.cpp)
+        tests/cli_test.cpp
+        tests/seams_test.cpp
+        tests/scene_mesh_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
     catch_discover_tests(bsn_render_tests TEST_PREFIX "render.")
@@ -82,11 +89,37 @@ if(BSNORMAL_BUILD_TESTS)
                 "-DARGS=--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
                 "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'"
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    # Phase 1: mesh files wait for bsnormal::loadMesh; the message says so (this test changes then).
-    add_test(NAME render.bsn-render.mesh_file_needs_loader
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
-                "-DARGS=--mesh;suzanne.obj" "-DEXPECT_ERROR=suzanne.obj: mesh files need bsnormal::loadMesh (not merged yet)"
+    # Mesh files: a real one from the shared test meshes (y-up, per-corner normals, open), with
+    # each of its options, and files the loader refuses.
+    set(TEST_MESHES ${PROJECT_SOURCE_DIR}/../shared/data/meshes)
+    cmake_path(NORMAL_PATH TEST_MESHES)
+    add_test(NAME render.bsn-render.mesh_file
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-mesh.png
+                "-DARGS=--mesh;${TEST_MESHES}/dolphins.obj;--up;y;--compare;bspline,subdiv:1;--size;64x48"
+                -DEXPECT_PICTURES=2 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=48
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    add_test(NAME render.bsn-render.mesh_file_normals
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-normals.png
+                "-DARGS=--mesh;${TEST_MESHES}/suzanne.obj;--normals;file;--crease;60;--method;pn;--size;64x48"
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    add_test(NAME render.bsn-render.bad_mesh_file
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
+                "-DARGS=--mesh;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.obj" "-DEXPECT_ERROR=bad.obj:4: vertex index 9 in face is out of range"
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    add_test(NAME render.bsn-render.missing_mesh_file
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
+                "-DARGS=--mesh;no-such-mesh.obj" "-DEXPECT_ERROR=no-such-mesh.obj"
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    # The installed program renders the default scene with the Monkey from the install tree's data.
+    if(BSNORMAL_INSTALL)
+        set(installed_prefix ${PROJECT_BINARY_DIR}/tests/package-prefix)
+        add_test(NAME render.bsn-render.installed
+            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${installed_prefix}/${CMAKE_INSTALL_BINDIR}/bsn-render
+                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-installed.png "-DARGS=--method;bspline;--size;32x24"
+                    -DEXPECT_FILE=${installed_prefix}/${INSTALLED_DATA_DIR}/models/suzanne.obj
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+        set_tests_properties(render.bsn-render.installed PROPERTIES FIXTURES_REQUIRED bsnormal_installed)
+    endif()
     add_test(NAME render.bsn-render.bad_flag
         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
                 "-DARGS=--method;gouraud" "-DEXPECT_ERROR=unknown method 'gouraud'"

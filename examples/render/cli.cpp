@@ -38,6 +38,8 @@ std::vector<ShadingMethod> parseMethodList(std::string_view flag, std::string_vi
 CommandLine parseCommandLine(int argc, const char* const* argv) {
     CommandLine cli;
     bool sourceGiven = false, methodGiven = false;
+    std::vector<std::string_view> meshOnly;   // flags that describe the --mesh file
+    std::vector<std::string_view> stageOnly;  // flags that describe the --mesh or --model object
     auto setSource = [&](std::string_view flag, CommandLine::Source source) {
         if (sourceGiven) throw UsageError(std::string(flag) + ": give only one of --scene, --model and --mesh");
         sourceGiven = true;
@@ -59,6 +61,21 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
         } else if (flag == "--mesh") {
             setSource(flag, CommandLine::Source::MeshFile);
             cli.meshFile = value();
+        } else if (flag == "--up") {
+            meshOnly.push_back(flag);
+            const std::string_view v = value();
+            if (v == "y") cli.up = UpAxis::Y;
+            else if (v == "z") cli.up = UpAxis::Z;
+            else throw UsageError("--up: expected y or z, got '" + std::string(v) + "'");
+        } else if (flag == "--normals") {
+            meshOnly.push_back(flag);
+            const std::string_view v = value();
+            if (v == "file") cli.fileNormals = true;
+            else if (v == "computed") cli.fileNormals = false;
+            else throw UsageError("--normals: expected computed or file, got '" + std::string(v) + "'");
+        } else if (flag == "--crease") {
+            stageOnly.push_back(flag);
+            cli.creaseDegrees = float(parseInt(flag, value(), 0, 180));
         } else if (flag == "--model") {
             setSource(flag, CommandLine::Source::Model);
             cli.model = value();
@@ -99,6 +116,10 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
             throw UsageError("unknown flag '" + std::string(flag) + "'");
         }
     }
+    if (!meshOnly.empty() && cli.source != CommandLine::Source::MeshFile)
+        throw UsageError(std::string(meshOnly.front()) + ": only with --mesh (a scene file gives 'up' and 'normals' per object)");
+    if (!stageOnly.empty() && cli.source != CommandLine::Source::MeshFile && cli.source != CommandLine::Source::Model)
+        throw UsageError(std::string(stageOnly.front()) + ": only with --mesh or --model (a scene file gives 'crease' per object)");
     return cli;
 }
 
@@ -115,7 +136,17 @@ What to render (one of; default: the built-in scene, the seed paper's Ball and T
   --scene FILE          a scene file (format: docs/scene-format.md)
   --model NAME          one built-in model on the built-in stage (floor, two lights, camera):
                         ball (UV sphere 32x16), torus (48x12), cone (32), icosphere (80), plane
-  --mesh PATH           one mesh file on the built-in stage (needs bsnormal::loadMesh: not merged yet)
+  --mesh PATH           one mesh file (OBJ, PLY, OFF or STL, read by bsnormal::loadMesh) on the
+                        built-in stage, scaled to fit; with
+    --up y|z              the file's up axis (default: z, the world's). Most OBJ files are y-up:
+                          --up y turns the model upright, its front (+z) towards the camera
+    --normals computed|file
+                          computed: bsnormal computes the vertex normals from the positions, as
+                          for the built-in models (default); file: the file's own normals
+                          (subdiv:K computes them on the subdivided mesh either way)
+  --crease DEGREES      with --mesh or --model: edges whose faces' normals differ by more than
+                        this, 0..180, stay hard (default: 180, all smooth, as in the seed paper;
+                        the cone's own 60)
   --print-default-scene print the built-in scene as a scene file and exit
 
 How to shade (objects that name their own method in a scene file keep it):

@@ -2,6 +2,7 @@
 // bsn-render's command line: what to render, how, and where to write it.
 
 #include "method.hpp"
+#include "scene.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -18,6 +19,9 @@ struct CommandLine {
     Source source = Source::DefaultScene;
     std::filesystem::path sceneFile, meshFile;
     std::string model;                                   ///< a generator name, for Source::Model
+    UpAxis up = UpAxis::Z;                               ///< Source::MeshFile: the file's up axis
+    bool fileNormals = false;                            ///< Source::MeshFile: shade with the file's normals
+    std::optional<float> creaseDegrees;                  ///< Model, MeshFile: overrides the mesh's own
     std::vector<ShadingMethod> methods{ShadingMethod{}};  ///< one, or several with --compare
     bool compare = false;
     Terminator terminator = Terminator::On;

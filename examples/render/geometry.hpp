@@ -4,6 +4,7 @@
 
 #include "method.hpp"
 #include "scene.hpp"
+#include "scene_mesh.hpp"
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -23,10 +24,11 @@ struct TraceObject {
     Material material;
 };
 
-/// Loads, subdivides (subdiv:K), transforms and builds the field of every object of `scene`,
-/// each with its own method if it names one, else with `runMethod`. Throws std::runtime_error
-/// (or bsnormal::Error) naming the object's line.
-std::vector<TraceObject> prepareObjects(const Scene& scene, const ShadingMethod& runMethod);
+/// Subdivides (subdiv:K), places (up, fit, transforms) and builds the field of every object of
+/// `scene` from its mesh, `meshes[i]` for `scene.objects[i]` (loadSceneMeshes), each with its own
+/// method if it names one, else with `runMethod`. Throws std::runtime_error naming the object.
+std::vector<TraceObject> prepareObjects(const Scene& scene, const std::vector<SceneMesh>& meshes,
+                                        const ShadingMethod& runMethod);
 
 /// Total triangles of the objects shaded by the run's method (a floor that keeps its own is not
 /// counted): what a comparison of methods compares.

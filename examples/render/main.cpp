@@ -2,14 +2,15 @@
 //
 //   bsn-render --compare flat,phong,bspline,subdiv:2 --size 480x360 --out comparison.png
 //
-// For each shading method: prepare the objects (subdivide, build the normal field), build
-// Embree's BVH, trace the picture. Several pictures go side by side, labelled. `bsn-render --help`
-// lists every flag; docs/render.md explains them.
+// Read the scene's meshes once; then for each shading method: prepare the objects (subdivide,
+// place, build the normal field), build Embree's BVH, trace the picture. Several pictures go side
+// by side, labelled. `bsn-render --help` lists every flag; docs/render.md explains them.
 #include "builtin_scenes.hpp"
 #include "cli.hpp"
 #include "geometry.hpp"
 #include "image.hpp"
 #include "peak_memory.hpp"
+#include "scene_mesh.hpp"
 #include "tracer.hpp"
 
 #include <chrono>
@@ -31,10 +32,17 @@ double seconds(Clock::time_point from, Clock::time_point to) { return std::chron
 double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 Scene chooseScene(const CommandLine& cli) {
+    SceneObject object;  // for --model and --mesh
+    object.up = cli.up;
+    object.creaseDegrees = cli.creaseDegrees;
     switch (cli.source) {
     case CommandLine::Source::SceneFile: return loadSceneFile(cli.sceneFile);
-    case CommandLine::Source::Model: return stageScene({MeshSource::Kind::Generator, cli.model, {}});
-    case CommandLine::Source::MeshFile: return stageScene({MeshSource::Kind::File, cli.meshFile.string(), cli.meshFile});
+    case CommandLine::Source::Model:
+        object.mesh = {MeshSource::Kind::Generator, cli.model, {}};
+        return stageScene(object);
+    case CommandLine::Source::MeshFile:
+        object.mesh = {MeshSource::Kind::File, cli.meshFile.string(), cli.meshFile, cli.fileNormals};
+        return stageScene(object);
     case CommandLine::Source::DefaultScene: break;
     }
     return defaultScene();
@@ -63,11 +71,11 @@ struct Rendered {
     double wallSeconds() const { return prepareSeconds + bvhSeconds + traceSeconds; }
 };
 
-Rendered render(const Scene& scene, const Variant& variant, const CommandLine& cli) {
+Rendered render(const Scene& scene, const std::vector<SceneMesh>& meshes, const Variant& variant, const CommandLine& cli) {
     Rendered r;
     const Clock::time_point start = Clock::now();
     const double cpuStart = cpuSeconds();
-    const std::vector<TraceObject> objects = prepareObjects(scene, variant.method);
+    const std::vector<TraceObject> objects = prepareObjects(scene, meshes, variant.method);
     const Clock::time_point prepared = Clock::now();
     const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
     const Clock::time_point built = Clock::now();
@@ -92,11 +100,13 @@ std::string label(const Variant& variant, std::size_t triangles, bool showTermin
 
 int run(const CommandLine& cli) {
     const Scene scene = chooseScene(cli);
+    // Read once, before the clock starts: render_s compares methods, which all start from these.
+    const std::vector<SceneMesh> meshes = loadSceneMeshes(scene);
     std::vector<Image> pictures;
     std::vector<std::string> labels;
     double renderSeconds = 0.0;
     for (const Variant& variant : variants(cli)) {
-        Rendered r = render(scene, variant, cli);
+        Rendered r = render(scene, meshes, variant, cli);
         std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
                     "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
                     variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", r.triangles,

@@ -162,7 +162,7 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
 
     bool transformed = false;
     while (!s.done()) {
-        const std::string key(s.word("a key (material, method, crease, fit, scale, rotate, translate)"));
+        const std::string key(s.word("a key (material, method, crease, normals, up, fit, scale, rotate, translate)"));
         if (key == "material") {
             s.once(key);
             const std::string name(s.word("a material name"));
@@ -181,6 +181,18 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
         } else if (key == "crease") {
             s.once(key);
             object.creaseDegrees = s.number("crease (degrees)", 0.f, 180.f);
+        } else if (key == "normals") {
+            s.once(key);
+            const std::string which(s.word("computed or file"));
+            if (which != "computed" && which != "file") s.fail("normals: expected computed or file, got '" + which + "'");
+            if (object.mesh.kind != MeshSource::Kind::File) s.fail("normals: only a mesh file has normals of its own");
+            object.mesh.fileNormals = which == "file";
+        } else if (key == "up") {
+            s.once(key);
+            const std::string axis(s.word("the mesh's up axis (y or z)"));
+            if (axis != "y" && axis != "z") s.fail("up: expected y or z, got '" + axis + "'");
+            if (transformed || object.fit) s.fail("'up' must come before fit, scale, rotate and translate (it is applied first)");
+            object.up = axis == "y" ? UpAxis::Y : UpAxis::Z;
         } else if (key == "fit") {
             s.once(key);
             if (transformed) s.fail("'fit' must come before scale, rotate and translate (it is applied first)");
@@ -203,13 +215,18 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
             object.transform = glm::translate(glm::mat4(1.f), s.vec3("translate")) * object.transform;
             transformed = true;
         } else {
-            s.fail("unknown key '" + key + "' (expected material, method, crease, fit, scale, rotate or translate)");
+            s.fail("unknown key '" + key + "' (expected material, method, crease, normals, up, fit, scale, rotate or translate)");
         }
     }
     return object;
 }
 
 }  // namespace
+
+std::string describe(const SceneObject& object) {
+    return (object.line > 0 ? "object on line " + std::to_string(object.line) : std::string("object")) + " (" +
+           object.mesh.name + ")";
+}
 
 Scene parseScene(std::string_view text, const std::string& sourceName, const std::filesystem::path& baseDir) {
     Scene scene;

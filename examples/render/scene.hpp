@@ -48,7 +48,14 @@ struct MeshSource {
     Kind kind = Kind::Generator;
     std::string name;             ///< generator name, or the file path as written in the scene
     std::filesystem::path path;   ///< File: resolved against the scene file's folder
+    /// File: shade with the file's own vertex normals. Default: bsnormal computes them from the
+    /// positions, as for the generators and as the seed paper does.
+    bool fileNormals = false;
 };
+
+/// The axis of a mesh that points up. The world is z-up; most mesh files (OBJ) are y-up, with
+/// their front towards +z.
+enum class UpAxis { Z, Y };
 
 /// The built-in generators: the seed paper's Ball (UV sphere 32x16), Torus (48x12), Cone (32
 /// segments), Icosphere (80 triangles) from the project's suite, and `plane`, a 2x2 square in z = 0
@@ -58,12 +65,17 @@ inline constexpr std::string_view kGenerators[] = {"ball", "torus", "cone", "ico
 struct SceneObject {
     MeshSource mesh;
     std::size_t material = 0;              ///< index into Scene::materials
-    glm::mat4 transform{1.f};              ///< object to world: the transforms in the order written
-    bool fit = false;                      ///< first scale and move the mesh into [-1,1]^2 x [0,2]
+    UpAxis up = UpAxis::Z;                 ///< first, the mesh is turned so that this axis points to +z
+    bool fit = false;                      ///< then scaled and moved into [-1,1]^2 x [0,2]
+    glm::mat4 transform{1.f};              ///< then the transforms, in the order written
     std::optional<ShadingMethod> method;   ///< overrides the run's method (e.g. flat for a floor)
     std::optional<float> creaseDegrees;    ///< default: the generator's own (cone: 60), else 180
     int line = 0;                          ///< where it was defined, for messages
 };
+
+/// "object on line 7 (suzanne.obj)", or "object (suzanne.obj)" for one not from a file: how
+/// messages name an object.
+std::string describe(const SceneObject& object);
 
 struct Scene {
     CameraSpec camera;

@@ -1,5 +1,6 @@
 #include "scene_mesh.hpp"
 
+#include "seams.hpp"
 #include "surfaces.hpp"
 
 #include <stdexcept>
@@ -24,12 +25,27 @@ SceneMesh plane() {
     return result;
 }
 
+// Every vertex the file writes is kept (no welding): the file's own topology, seams included.
+// Its normals are used only when asked for; otherwise the copies of a vertex that the loader
+// made for them (one per normal an OBJ gives it) are rejoined, so that bsnormal computes its
+// normals over the file's topology, like the generators'.
+SceneMesh fromFile(const MeshSource& source) {
+    SceneMesh result;
+    result.mesh = bsnormal::loadMesh(source.path);
+    if (source.fileNormals) {
+        if (result.mesh.normals.empty())
+            throw std::runtime_error(source.path.string() + ": 'normals file', but the file has no normal for every vertex "
+                                     "(or face corner); leave the normals to bsnormal");
+    } else if (!result.mesh.normals.empty()) {
+        result.mesh = rejoinSeams(result.mesh);
+    }
+    return result;
+}
+
 }  // namespace
 
 SceneMesh loadSceneMesh(const MeshSource& source) {
-    if (source.kind == MeshSource::Kind::File)
-        throw std::runtime_error(source.path.string() + ": mesh files need bsnormal::loadMesh (not merged yet); "
-                                 "use a built-in generator (ball, torus, cone, icosphere, plane)");
+    if (source.kind == MeshSource::Kind::File) return fromFile(source);
     // The seed paper's models, at the paper's resolutions (its Tables 1-4).
     if (source.name == "ball") return fromSurface(bsnormal::suite::uvSphere(32, 16));
     if (source.name == "torus") return fromSurface(bsnormal::suite::torus(48, 12));
@@ -37,6 +53,19 @@ SceneMesh loadSceneMesh(const MeshSource& source) {
     if (source.name == "icosphere") return fromSurface(bsnormal::suite::icosphere(1));
     if (source.name == "plane") return plane();
     throw std::runtime_error("unknown generator '" + source.name + "'");
+}
+
+std::vector<SceneMesh> loadSceneMeshes(const Scene& scene) {
+    std::vector<SceneMesh> meshes;
+    meshes.reserve(scene.objects.size());
+    for (const SceneObject& object : scene.objects) {
+        try {
+            meshes.push_back(loadSceneMesh(object.mesh));
+        } catch (const std::exception& e) {
+            throw std::runtime_error(describe(object) + ": " + e.what());
+        }
+    }
+    return meshes;
 }
 
 }  // namespace bsn_render

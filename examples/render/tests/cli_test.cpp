@@ -43,6 +43,13 @@ TEST_CASE("command line: every flag is read", "[cli]") {
     CHECK(!cli.progress);
     CHECK(parse({"--scene", "a.scene"}).sceneFile == "a.scene");
     CHECK(parse({"--mesh", "m.obj"}).source == CommandLine::Source::MeshFile);
+    const CommandLine mesh = parse({"--mesh", "m.obj", "--up", "y", "--normals", "file", "--crease", "40"});
+    CHECK(mesh.meshFile == "m.obj");
+    CHECK(mesh.up == UpAxis::Y);
+    CHECK(mesh.fileNormals);
+    CHECK(mesh.creaseDegrees == 40.f);
+    CHECK(parse({"--model", "cone", "--crease", "180"}).creaseDegrees == 180.f);
+    CHECK(!parse({"--model", "cone"}).creaseDegrees);
     CHECK(parse({"--help"}).help);
 }
 
@@ -58,12 +65,17 @@ TEST_CASE("command line: bad flags say what is wrong", "[cli][bad input]") {
     CHECK_THROWS_WITH(parse({"--out"}), Contains("--out: missing its value"));
     CHECK_THROWS_WITH(parse({"--frobnicate"}), Contains("unknown flag '--frobnicate'"));
     CHECK_THROWS_AS(parse({"--bounces", "-1"}), UsageError);
+    CHECK_THROWS_WITH(parse({"--mesh", "m.obj", "--up", "x"}), Contains("--up: expected y or z, got 'x'"));
+    CHECK_THROWS_WITH(parse({"--mesh", "m.obj", "--normals", "vertex"}), Contains("expected computed or file"));
+    CHECK_THROWS_WITH(parse({"--model", "ball", "--up", "y"}), Contains("--up: only with --mesh"));
+    CHECK_THROWS_WITH(parse({"--scene", "a.scene", "--crease", "30"}), Contains("--crease: only with --mesh or --model"));
+    CHECK_THROWS_WITH(parse({"--mesh", "m.obj", "--crease", "200"}), Contains("--crease"));
 }
 
 TEST_CASE("command line: --help explains every flag", "[cli]") {
     const std::string help = helpText();
     for (const char* flag : {"--scene", "--model", "--mesh", "--print-default-scene", "--method", "--compare", "--columns",
-                             "--terminator", "--bounces", "--size", "--samples", "--out", "--threads", "--quiet", "--help",
+                             "--terminator", "--bounces", "--size", "--up", "--normals", "--crease", "--samples", "--out", "--threads", "--quiet", "--help",
                              "render_s=", "peak_mb="})
         CHECK_THAT(help, Contains(flag));
 }

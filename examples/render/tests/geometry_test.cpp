@@ -12,11 +12,14 @@ using namespace bsn_render;
 using Catch::Matchers::Contains;
 
 TEST_CASE("prepareObjects: subdiv:K subdivides the run's objects, not a floor with its own method", "[geometry]") {
-    const Scene scene = defaultScene();  // floor (method flat), ball 960, torus 1152
-    const auto coarse = prepareObjects(scene, parseMethod("bspline"));
-    const auto fine = prepareObjects(scene, parseMethod("subdiv:1"));
-    CHECK(triangleCount(coarse) == 960 + 1152);
-    CHECK(triangleCount(fine) == 4 * (960 + 1152));
+    const Scene scene = defaultScene();  // floor (method flat), ball 960, suzanne 968, torus 1152
+    const auto meshes = loadSceneMeshes(scene);
+    const auto coarse = prepareObjects(scene, meshes, parseMethod("bspline"));
+    const auto fine = prepareObjects(scene, meshes, parseMethod("subdiv:1"));
+    CHECK(triangleCount(coarse) == 960 + 968 + 1152);
+    // suzanne.obj has one edge with four faces (its file's defect): Loop subdivision, on OpenMesh's
+    // manifold mesh, drops two of them and says so on stderr.
+    CHECK(triangleCount(fine) == 4 * (960 + 966 + 1152));
     CHECK(fine[0].mesh.triangles.size() == 2);
     CHECK(fine[0].field.method() == bsnormal::Method::Flat);
     CHECK(fine[1].field.method() == bsnormal::Method::Phong);  // the baseline: subdivide, then Phong
@@ -26,7 +29,7 @@ TEST_CASE("prepareObjects: subdiv:K subdivides the run's objects, not a floor wi
 TEST_CASE("prepareObjects: the transform is baked into the positions, normals follow it", "[geometry]") {
     Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject ball scale 2 translate 0 0 3\n"
                              "object plane scale -1 1 1\n", "t", ".");
-    const auto objects = prepareObjects(scene, parseMethod("phong"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("phong"));
     for (const glm::vec3& p : objects[0].mesh.positions) CHECK(glm::length(p - glm::vec3(0, 0, 3)) == Approx(2.f).margin(1e-5));
     // The ball's normal at a vertex points away from its centre.
     const glm::uvec3 t = objects[0].mesh.triangles[100];
@@ -37,9 +40,9 @@ TEST_CASE("prepareObjects: the transform is baked into the positions, normals fo
 }
 
 TEST_CASE("prepareObjects: fit puts the coarse mesh into [-1,1]^2 x [0,2] on the floor", "[geometry]") {
-    const Scene scene = stageScene({MeshSource::Kind::Generator, "torus", {}});
+    const Scene scene = stageScene({.mesh = {MeshSource::Kind::Generator, "torus", {}}});
     for (const char* method : {"flat", "subdiv:2"}) {
-        const auto objects = prepareObjects(scene, parseMethod(method));
+        const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod(method));
         glm::vec3 low(1e9f), high(-1e9f);
         for (const glm::vec3& p : objects[1].mesh.positions) low = glm::min(low, p), high = glm::max(high, p);
         INFO(method);
@@ -52,25 +55,11 @@ TEST_CASE("prepareObjects: fit puts the coarse mesh into [-1,1]^2 x [0,2] on the
     }
 }
 
-TEST_CASE("loadSceneMesh: the paper's models at the paper's face counts; files wait for the loader", "[geometry]") {
-    auto faces = [](const char* name) { return loadSceneMesh({MeshSource::Kind::Generator, name, {}}).mesh.triangles.size(); };
-    CHECK(faces("ball") == 960);
-    CHECK(faces("torus") == 1152);
-    CHECK(faces("cone") == 62);
-    CHECK(faces("icosphere") == 80);
-    CHECK(faces("plane") == 2);
-    CHECK(loadSceneMesh({MeshSource::Kind::Generator, "cone", {}}).creaseDegrees == 60.f);
-    CHECK_THROWS_WITH(loadSceneMesh({MeshSource::Kind::File, "m.obj", "dir/m.obj"}),
-                      Contains("dir/m.obj") && Contains("not merged yet"));
-    const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject file m.obj\n", "t", "d");
-    CHECK_THROWS_WITH(prepareObjects(scene, parseMethod("flat")), Contains("object on line 2 (m.obj)"));
-}
-
-TEST_CASE("prepareObjects: subdivision welds split vertices first, so the cone stays closed", "[geometry]") {
+TEST_CASE("prepareObjects: subdivision closes seams first, so the cone stays closed", "[geometry]") {
     // The cone's apex is one vertex per side face (a crease); unwelded, Loop subdivision would
     // treat every side edge as an open boundary and fray the cone into strips.
     const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject cone\n", "t", ".");
-    const auto objects = prepareObjects(scene, parseMethod("subdiv:1"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("subdiv:1"));
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
     for (const glm::uvec3& t : objects[0].mesh.triangles)
         for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];

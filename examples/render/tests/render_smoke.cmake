@@ -3,6 +3,10 @@
 #   -DEXPECT_PICTURES=N  (default 1): lines "method=..." on stdout
 #   -DEXPECT_WIDTH=W -DEXPECT_HEIGHT=H  (default: from --size in ARGS, or none)
 #   -DEXPECT_ERROR=text: the run must fail, print text on stderr and write no file
+#   -DEXPECT_FILE=path: a file the program needs (an installed data file) must exist
+if(DEFINED EXPECT_FILE AND NOT EXISTS ${EXPECT_FILE})
+    message(FATAL_ERROR "missing ${EXPECT_FILE}")
+endif()
 file(REMOVE ${OUT})
 execute_process(COMMAND ${PROGRAM} ${ARGS} --out ${OUT} --quiet
     RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -30,7 +30,7 @@ light position -1 0 2 intensity 1 2 3
 material shiny color 0.1 0.2 0.3 ambient 0.4 diffuse 0.5 specular 0.6 shininess 70 reflect 0.8
 
 object ball material shiny method pn crease 30 scale 2 translate 1 0 0
-object file meshes/a.obj fit
+object file meshes/a.obj normals file up y fit
 )");
     CHECK(s.camera.position == glm::vec3(1, 2, 3));
     CHECK(s.camera.lookAt == glm::vec3(0, 0, 1));
@@ -71,7 +71,11 @@ object file meshes/a.obj fit
     CHECK(file.mesh.path == std::filesystem::path("/scenes/meshes/a.obj"));  // relative to the scene's folder
     CHECK(file.material == 0);
     CHECK(file.fit);
+    CHECK(file.up == UpAxis::Y);
+    CHECK(file.mesh.fileNormals);
     CHECK(!file.method);
+    CHECK(ball.up == UpAxis::Z);
+    CHECK(!ball.mesh.fileNormals);
 }
 
 TEST_CASE("parseScene: transforms apply in the order written", "[scene]") {
@@ -131,6 +135,10 @@ TEST_CASE("parseScene: bad input names the file, the line and what was expected"
         {kCamera + "object ball rotate w 90", "axis must be x, y or z"},
         {kCamera + "object ball translate 1 0 0 fit", "'fit' must come before scale, rotate and translate"},
         {kCamera + "object ball color 1 0 0", "unknown key 'color'"},
+        {kCamera + "object ball up x", "up: expected y or z, got 'x'"},
+        {kCamera + "object ball fit up y", "'up' must come before fit, scale, rotate and translate"},
+        {kCamera + "object ball normals file", "normals: only a mesh file has normals of its own"},
+        {kCamera + "object file a.obj normals vertex", "normals: expected computed or file, got 'vertex'"},
     };
     for (const Case& c : cases) {
         INFO(c.text);
@@ -145,16 +153,20 @@ TEST_CASE("loadSceneFile: a missing file is an error naming it", "[scene][bad in
 
 TEST_CASE("built-in scenes: the default scene and the stage parse", "[scene]") {
     const Scene d = defaultScene();
-    REQUIRE(d.objects.size() == 3);
+    REQUIRE(d.objects.size() == 4);
     CHECK(d.objects[1].mesh.name == "ball");
-    CHECK(d.objects[2].mesh.name == "torus");
+    CHECK(d.objects[2].mesh.kind == MeshSource::Kind::File);
+    CHECK(d.objects[2].up == UpAxis::Y);
+    CHECK(std::filesystem::is_regular_file(d.objects[2].mesh.path));  // found beside the program's data
+    CHECK(d.objects[3].mesh.name == "torus");
     CHECK(d.objects[0].method == ShadingMethod{bsnormal::Method::Flat, 0});  // the floor
     CHECK(d.lights.size() == 2);
 
-    const Scene stage = stageScene({MeshSource::Kind::Generator, "cone", {}});
+    const Scene stage = stageScene({.mesh = {MeshSource::Kind::Generator, "cone", {}}, .up = UpAxis::Y});
     REQUIRE(stage.objects.size() == 2);
     CHECK(stage.objects[1].mesh.name == "cone");
     CHECK(stage.objects[1].fit);
+    CHECK(stage.objects[1].up == UpAxis::Y);
     CHECK(stage.materials[stage.objects[1].material].name == "model");
 }
 

@@ -1,6 +1,7 @@
 // The tracer against the lighting formula on scenes simple enough to know every term.
 #include "builtin_scenes.hpp"
 #include "geometry.hpp"
+#include "scene_mesh.hpp"
 #include "shading.hpp"
 #include "tracer.hpp"
 
@@ -28,7 +29,7 @@ object plane material m
 
 TEST_CASE("tracer: a ray down onto a lit floor gets every term of the paper's formula", "[tracer]") {
     const Scene scene = parseScene(kFloorScene, "floor", ".");
-    const auto objects = prepareObjects(scene, parseMethod("bspline"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("bspline"));
     const Material& m = scene.materials[1];
     const glm::vec3 up(0.f, 0.f, 1.f);
     const glm::vec3 direct = ambientTerm(m, scene.ambient) + lightTerm(m, glm::vec3(3.f), up, up, up, 2.f);
@@ -54,7 +55,7 @@ TEST_CASE("tracer: a ray down onto a lit floor gets every term of the paper's fo
 
 TEST_CASE("tracer: the back of a surface is shaded with flipped normals", "[tracer]") {
     const Scene scene = parseScene(kFloorScene, "floor", ".");
-    const auto objects = prepareObjects(scene, parseMethod("phong"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("phong"));
     const Material& m = scene.materials[1];
     const Tracer tracer(scene, objects, {1, true}, 1);
     // From below, the light above is behind the (flipped) normal: ambient and the mirror image
@@ -67,7 +68,7 @@ TEST_CASE("tracer: a point under an object is in its hard shadow", "[tracer]") {
     const std::string text = std::string(kFloorScene) +
                              "material blocker ambient 0 diffuse 0 specular 0\nobject plane material blocker scale 0.2 translate 0 0 1\n";
     const Scene scene = parseScene(text, "shadow", ".");
-    const auto objects = prepareObjects(scene, parseMethod("flat"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("flat"));
     const Material& m = scene.materials[1];
     const Tracer tracer(scene, objects, {0, true}, 1);
     // Under the blocker: ambient only. Beside it: lit, with the light at distance sqrt(0.8^2 + 2^2).
@@ -87,7 +88,7 @@ light position 8 2 0 intensity 8
 material m ambient 0.05 diffuse 0.9 specular 0
 object icosphere material m
 )", "terminator", ".");
-    const auto objects = prepareObjects(scene, parseMethod("bspline"));
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("bspline"));
     const ImageOptions size{48, 48, 1, 1, ""};
     const Image off = Tracer(scene, objects, {0, false}, 1).render(size);
     const Image on = Tracer(scene, objects, {0, true}, 1).render(size);
@@ -109,7 +110,7 @@ object icosphere material m
 )", "facets", ".");
     // Two rays close together near the middle of the facet that faces the camera.
     auto spread = [&](const char* method) {
-        const auto objects = prepareObjects(scene, parseMethod(method));
+        const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod(method));
         const Tracer tracer(scene, objects, {0, true}, 1);
         const glm::vec3 eye(0.f, -6.f, 0.f);
         const float a = tracer.intensity({eye, glm::normalize(glm::vec3(0.02f, 6.f, 0.01f))}).x;

@@ -1,0 +1,21 @@
+#pragma once
+// Rejoining a mesh's split vertices: copies of one vertex at one position whose faces no longer
+// share edges.
+
+#include <bsnormal/mesh.hpp>
+
+namespace bsn_render {
+
+/// The mesh with its seams closed: wherever two edges have their ends at bit-identical positions,
+/// they are one edge and their ends are merged (vertex normals, if any, are dropped).
+///
+/// Meshes split a vertex to give its faces separate normals: the cone's apex and rim, a UV sphere's
+/// seam, and every vertex of an OBJ file with per-face normals, which bsnormal::loadMesh turns into
+/// one vertex per (file vertex, normal) pair. Without those normals the split is unwanted: bsnormal
+/// and Loop subdivision would treat every seam as an open boundary. Vertices that only touch at a
+/// point, sharing no edge (suzanne's two eye corners), stay apart, as the file has them; merging
+/// every identical position would pinch them. Faces and their order are kept; merged vertices take
+/// the lowest index among them, kept vertices stay in order.
+bsnormal::Mesh rejoinSeams(const bsnormal::Mesh& mesh);
+
+}  // namespace bsn_render
