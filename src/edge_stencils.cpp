@@ -43,11 +43,20 @@ glm::dmat3 tangentProjector(const glm::dvec3& unitNormal) {
     return glm::dmat3(1.0) - glm::outerProduct(unitNormal, unitNormal);
 }
 
+// A direction (x, y) of the plane as a number in [0, 4) that grows with its angle from +x,
+// counter-clockwise: the "diamond angle", |x| + |y| = 1 walked from (1, 0). Monotonic like the
+// angle, so it sorts and searches directions as well, at a division instead of an atan2 (which
+// took an eighth of a B-spline build).
+double diamondAngle(double x, double y) {
+    if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (y - x);
+    return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+}
+
 // 20 bytes: a build holds about three per face. Single precision is enough: the records keep
 // the normals in float too.
 struct Neighbour {
     std::uint32_t vertex;
-    float angle;       // direction in the fan's plane, in [-pi, pi]; NaN when it has none
+    float angle;       // direction in the fan's plane, a diamondAngle; NaN when it has none
     glm::vec3 normal;  // the neighbour's normal as the fan's faces see it
 };
 
@@ -127,26 +136,30 @@ public:
     // The neighbour of the fan's vertex that continues the direction towards `towards` most
     // straightly, if one does within kMaxTurn.
     const Neighbour* continuation(std::uint32_t fan, const glm::dvec3& towards) const {
-        const glm::dvec3 u = towards - position(fans_.vertexOfFan[fan]);
+        const glm::dvec3 p = position(fans_.vertexOfFan[fan]);
+        const glm::dvec3 u = towards - p;
         const Frame& frame = stats_[fan].frame;
-        const double x = glm::dot(u, frame.t1), y = glm::dot(u, frame.t2);
+        // The straight continuation lies opposite `towards`: in direction (x, y) of the plane.
+        const double x = -glm::dot(u, frame.t1), y = -glm::dot(u, frame.t2);
         if (!(x * x + y * y > 1e-12 * glm::dot(u, u))) return nullptr;
-        double target = std::atan2(y, x) + std::numbers::pi;
-        if (target > std::numbers::pi) target -= 2.0 * std::numbers::pi;
+        const double target = diamondAngle(x, y);
 
         const Neighbour* first = neighbours_.data() + start_[fan];
         const Neighbour* last = first + angularCount_[fan];
         if (first == last) return nullptr;
         const Neighbour* at = std::lower_bound(first, last, target,
                                                [](const Neighbour& n, double a) { return double(n.angle) < a; });
+        // The nearer in angle of the neighbours on either side of the target, within kMaxTurn:
+        // compared by the cosine of the turn, which the diamond angle does not give.
         const Neighbour* best = nullptr;
-        double bestTurn = kMaxTurn;
+        double bestCos = std::cos(kMaxTurn);
         for (const Neighbour* n : {at == last ? first : at, at == first ? last - 1 : at - 1}) {
-            double turn = std::abs(double(n->angle) - target);
-            turn = std::min(turn, 2.0 * std::numbers::pi - turn);
-            if (turn <= bestTurn) {
+            const glm::dvec3 dp = position(n->vertex) - p;
+            const double nx = glm::dot(dp, frame.t1), ny = glm::dot(dp, frame.t2);
+            const double cosTurn = (nx * x + ny * y) / std::sqrt((nx * nx + ny * ny) * (x * x + y * y));
+            if (cosTurn >= bestCos) {
                 best = n;
-                bestTurn = turn;
+                bestCos = cosTurn;
             }
         }
         return best;
@@ -180,7 +193,7 @@ private:
             moments += w * glm::outerProduct(dp, dp);
             cross += w * glm::outerProduct(glm::dvec3(m.normal) - n, dp);
             const double x = glm::dot(dp, stats.frame.t1), y = glm::dot(dp, stats.frame.t2);
-            m.angle = x * x + y * y > 1e-12 * glm::dot(dp, dp) ? float(std::atan2(y, x)) : std::nanf("");
+            m.angle = x * x + y * y > 1e-12 * glm::dot(dp, dp) ? float(diamondAngle(x, y)) : std::nanf("");
         }
         const double trace = moments[0][0] + moments[1][1] + moments[2][2];
         const glm::dvec3 unit = glm::normalize(n);
@@ -254,22 +267,45 @@ std::optional<glm::dvec3> secondDifference(const FanNeighbourhoods& hoods, std::
 
 }  // namespace
 
+namespace {
+
+// A half-edge's ends in the canonical direction, from the smaller vertex index to the larger.
+struct CanonicalEdge {
+    std::uint32_t vi, vj, fi, fj;
+    bool forward;  // the half-edge runs from vi to vj
+};
+
+CanonicalEdge canonicalEdge(std::uint32_t c, std::span<const glm::uvec3> triangles, const Fans& fans) {
+    const std::uint32_t n = nextCorner(c);
+    CanonicalEdge e{triangles[c / 3][c % 3], triangles[n / 3][n % 3], fans.fanOfCorner[c], fans.fanOfCorner[n], true};
+    if (e.vi > e.vj) {
+        std::swap(e.vi, e.vj);
+        std::swap(e.fi, e.fj);
+        e.forward = false;
+    }
+    return e;
+}
+
+}  // namespace
+
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
-                                           const FaceGeometry& geometry, bool normalsFromPositions) {
+                                           const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
+                                           bool normalsFromPositions) {
     const FanNeighbourhoods hoods(positions, triangles, fans, geometry);
     std::vector<EdgeDetail> details(triangles.size() * 3);
     for (std::uint32_t c = 0; c < details.size(); ++c) {
         if (geometry.degenerate(c / 3)) continue;  // its corners are flat fans: no detail
-        const std::uint32_t n = nextCorner(c);
-        std::uint32_t vi = triangles[c / 3][c % 3], vj = triangles[n / 3][n % 3];
-        std::uint32_t fi = fans.fanOfCorner[c], fj = fans.fanOfCorner[n];
         // Both faces of a smooth edge must compute bit-identical curves: work in one canonical
-        // direction, from the smaller vertex index to the larger.
-        const bool forward = vi < vj;
-        if (!forward) {
-            std::swap(vi, vj);
-            std::swap(fi, fj);
+        // direction, and on the same fans copy what the edge's first half-edge computed.
+        const auto [vi, vj, fi, fj, forward] = canonicalEdge(c, triangles, fans);
+        if (const std::uint32_t h = firstHalfEdge[c]; h < c && !geometry.degenerate(h / 3)) {
+            const CanonicalEdge first = canonicalEdge(h, triangles, fans);
+            if (first.fi == fi && first.fj == fj) {
+                details[c].mid = details[h].mid;
+                details[c].skew = first.forward == forward ? details[h].skew : -details[h].skew;
+                continue;
+            }
         }
         const glm::dvec3 pi = hoods.position(vi), pj = hoods.position(vj);
         const glm::dvec3 &ni = fans.normal[fi], &nj = fans.normal[fj];

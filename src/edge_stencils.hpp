@@ -24,9 +24,12 @@ struct EdgeDetail {
 
 /// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
 /// `normalsFromPositions`: the fans' normals were computed from the positions, so positions may
-/// correct them (the midpoint pull); supplied normals are reproduced as given.
+/// correct them (the midpoint pull); supplied normals are reproduced as given. `firstHalfEdge`
+/// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two fans gets
+/// that one's detail, with the skew's sign for its direction, instead of computing it again.
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
-                                           const FaceGeometry& geometry, bool normalsFromPositions);
+                                           const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
+                                           bool normalsFromPositions);
 
 }  // namespace bsnormal::detail

@@ -60,7 +60,11 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
 
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
     detail::Fans fans = detail::findFans(mesh.triangles, topology, geometry, crease);
-    topology = {};  // everything after works on fans: free it before the largest temporaries
+    // Everything after works on fans: the topology is freed before the largest temporaries. The
+    // B-spline's edge details keep what they need of it to compute each edge once, not per face.
+    const std::vector<std::uint32_t> firstHalfEdge =
+        options.method == Method::BSpline ? detail::firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
+    topology = {};
     detail::computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals);
     switch (options.method) {
     case Method::Phong:
@@ -71,7 +75,8 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
         break;
     case Method::BSpline: {
         const std::vector<detail::EdgeDetail> details =
-            detail::computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry, mesh.normals.empty());
+            detail::computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry, firstHalfEdge,
+                                       mesh.normals.empty());
         detail::buildBSplineRecords(*storage, fans, geometry, details);
         break;
     }

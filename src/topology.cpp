@@ -57,4 +57,13 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     return topology;
 }
 
+std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology) {
+    std::vector<std::uint32_t> first(topology.edgeOfHalfEdge.size(), kNone);
+    for (std::uint32_t e = 0; e < topology.edgeCount(); ++e) {
+        const std::span<const std::uint32_t> halfEdges = topology.halfEdgesOf(e);
+        for (std::uint32_t h : halfEdges) first[h] = halfEdges.front();  // sorted: the front is lowest
+    }
+    return first;
+}
+
 }  // namespace bsnormal::detail

@@ -35,4 +35,9 @@ struct EdgeTopology {
 /// memory, whatever the valences.
 EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount);
 
+/// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),
+/// kNone for a half-edge whose ends are one vertex. What lets a per-edge computation run once per
+/// edge after the topology is freed: 4 bytes per corner instead of the topology's 8 and more.
+std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology);
+
 }  // namespace bsnormal::detail

@@ -56,7 +56,7 @@ Prepared prepare(Mesh mesh, const std::function<glm::dvec3(const glm::dvec3&)>& 
     p.fans.normal.resize(p.fans.count());
     for (std::size_t fan = 0; fan < p.fans.count(); ++fan)
         p.fans.normal[fan] = field(glm::dvec3(p.mesh.positions[p.fans.vertexOfFan[fan]]));
-    p.details = computeEdgeDetails(p.mesh.positions, p.mesh.triangles, p.fans, geometry, false);
+    p.details = computeEdgeDetails(p.mesh.positions, p.mesh.triangles, p.fans, geometry, firstHalfEdgeOfEdges(topology), false);
     return p;
 }
 
@@ -149,4 +149,31 @@ TEST_CASE("Edge detail: the two faces of an edge store bit-identical curves", "[
     for (const EdgeDetail& d : p.details) largestMid = std::max(largestMid, double(glm::length(d.mid)));
     CHECK(differing == 0);
     CHECK(largestMid > 1e-3);  // and the detail is not trivially zero on a torus
+}
+
+TEST_CASE("Edge detail: computed once per edge, it is what each face would compute for itself", "[stencils]") {
+    // With creases (the cone's rim at 60 degrees) the two sides of a hard edge have different
+    // fans and compute their own details; smooth edges are shared. Both must equal the details
+    // computed independently per half-edge, bit for bit.
+    for (const auto& [surface, creaseDegrees] : {std::pair{suite::cone(32), 60.0}, std::pair{suite::torus(24, 8), 180.0}}) {
+        INFO(surface.name);
+        const EdgeTopology topology = buildEdgeTopology(surface.mesh.triangles, surface.mesh.positions.size());
+        FaceGeometry geometry = computeFaceGeometry(surface.mesh.positions, surface.mesh.triangles);
+        Fans fans = findFans(surface.mesh.triangles, topology, geometry, creaseDegrees * std::numbers::pi / 180.0);
+        fans.normal.resize(fans.count());
+        for (std::size_t fan = 0; fan < fans.count(); ++fan)
+            fans.normal[fan] = surface.trueNormal(glm::dvec3(surface.mesh.positions[fans.vertexOfFan[fan]])) +
+                               glm::dvec3(0.01 * double(fan % 7), 0.0, -0.01 * double(fan % 5));  // not exact
+        const std::vector<std::uint32_t> first = firstHalfEdgeOfEdges(topology);
+        const std::vector<std::uint32_t> none(first.size(), kNone);
+        const auto shared = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, first, true);
+        const auto alone = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, none, true);
+        std::size_t differing = 0, copied = 0;
+        for (std::size_t c = 0; c < shared.size(); ++c) {
+            differing += shared[c].mid != alone[c].mid || shared[c].skew != alone[c].skew;
+            copied += first[c] < c;
+        }
+        CHECK(differing == 0);
+        CHECK(copied > 0);
+    }
 }
