@@ -5,13 +5,14 @@ Table 1: render time of each method relative to Flat, per model (median of --rou
 Table 2: peak resident memory relative to Flat (each render is its own process).
 Tables 3 and 4: B-spline beside Loop subdivision x2, and beside Flat, as PNG per model.
 
-Every render is one process: `bsn-render --model M --method X --size 1024x768 --bounces 1`
+Every render is one process: `bsn-render --model M (or --mesh FILE --up y) --method X --size 1024x768 --bounces 1`
 (shadows from the stage's two lights, one mirror bounce), whose last stdout line is
 `render_s=<s> peak_mb=<MiB>`. Within each round every model is rendered with every method, in an
 order rotated from round to round, so that the ratios come from renders taken side by side and a
 shared machine's drift falls on all methods alike.
 
 Usage: scripts/paper_tables.py --program build/render/examples/render/bsn-render [--rounds 11]
+                               [--meshes ../shared/data/meshes]
 """
 
 import argparse
@@ -24,16 +25,25 @@ import subprocess
 import sys
 import tempfile
 
-# The paper's models that the project's generators make (name, generator, the paper's face count,
-# the paper's Table 1 and Table 2 figures for B-spline relative to plain ray tracing).
+# The seed paper's ten models: (title, key, how bsn-render gets it, the paper's face count, the
+# paper's Table 1 and Table 2 figures for B-spline relative to plain ray tracing). The primitives
+# come from the project's generators; the others are files in the shared test meshes (--meshes),
+# all y-up. The paper's Unicorn and Skull were not found: bunny_lowres and skull_low_resolution
+# stand in. Magnolia's petals are thin closed shells whose rims a crease angle keeps sharp:
+# smoothed across them (180 degrees), top and bottom normals cancel to grazing ones in every method
+# but Flat, and the petals show black stripes.
 MODELS = [
-    ("Ball", "ball", 960, 2.3233, 1.001),
-    ("Torus", "torus", 1152, 2.8862, 1.000),
-    ("Cone", "cone", 62, 1.9087, 1.0035),
-    ("Icosphere", "icosphere", 80, 1.4498, 1.000),
+    ("Ball", "ball", ["--model", "ball"], 960, 2.3233, 1.001),
+    ("Torus", "torus", ["--model", "torus"], 1152, 2.8862, 1.000),
+    ("Cone", "cone", ["--model", "cone"], 62, 1.9087, 1.0035),
+    ("Icosphere", "icosphere", ["--model", "icosphere"], 80, 1.4498, 1.000),
+    ("Gourd", "gourd", ["--mesh", "gourd.obj", "--up", "y"], 648, 2.1594, 1.0035),
+    ("Magnolia", "magnolia", ["--mesh", "magnolia.obj", "--up", "y", "--crease", "70"], 1372, 2.1955, 1.0041),
+    ("Unicorn (bunny_lowres)", "bunny_lowres", ["--mesh", "bunny_lowres.obj", "--up", "y"], 1572, 2.1318, 1.000),
+    ("Monkey", "suzanne", ["--mesh", "suzanne.obj", "--up", "y"], 968, 3.1049, 1.000),
+    ("Dolphin", "dolphins", ["--mesh", "dolphins.obj", "--up", "y"], 1692, 2.1896, 1.000),
+    ("Skull (skull_low_resolution)", "skull", ["--mesh", "skull_low_resolution.obj", "--up", "y"], 7120, 2.9137, 1.000),
 ]
-# Not yet here: Gourd, Magnolia, Dolphin, Monkey (suzanne), Unicorn (bunny_lowres stands in) and
-# Skull (skull_low_resolution): mesh files, which bsn-render reads once bsnormal::loadMesh is merged.
 METHODS = ["flat", "phong", "bspline", "pn", "subdiv:2"]
 TITLES = {"flat": "Flat", "phong": "Phong", "bspline": "B-spline", "pn": "PN", "subdiv:2": "Subdiv x2 + Phong"}
 TIME_TARGET, MEMORY_TARGET = 1.10, 1.05  # B-spline relative to Flat (the project's issue 4)
@@ -55,7 +65,15 @@ def render(program, args):
     return float(match.group(1)), float(match.group(2)), result.stdout
 
 
-def measure(program, rounds, size, threads, log):
+def source(model, meshes):
+    """bsn-render's flags that pick the model: a generator, or a file under `meshes`."""
+    args = list(model[2])
+    if args[0] == "--mesh":
+        args[1] = os.path.join(meshes, args[1])
+    return args
+
+
+def measure(program, meshes, rounds, size, threads, log):
     """times, cpu and memory [model][method]: lists over the rounds."""
     times = {g: {m: [] for m in METHODS} for _, g, *_ in MODELS}
     cpu = {g: {m: [] for m in METHODS} for _, g, *_ in MODELS}
@@ -67,26 +85,28 @@ def measure(program, rounds, size, threads, log):
         render(program, ["--model", "ball", "--method", "flat", *common])  # warm-up, not counted
         for r in range(rounds):
             order = METHODS[r % len(METHODS):] + METHODS[:r % len(METHODS)]
-            for _, generator, *_ in MODELS:
+            for model in MODELS:
+                generator = model[1]
                 for method in order:
-                    seconds, mib, stdout = render(program, ["--model", generator, "--method", method, *common])
+                    seconds, mib, stdout = render(program, [*source(model, meshes), "--method", method, *common])
                     times[generator][method].append(seconds)
                     memory[generator][method].append(mib)
                     cpu[generator][method].append(float(CPU.search(stdout).group(1)))
                     triangles[(generator, method)] = int(TRIANGLES.search(stdout).group(1))
                     rays[(generator, method)] = sum(int(n) for n in RAYS.search(stdout).groups())  # the same every round
-                    print(f"round {r + 1}/{rounds} {generator:9} {method:8} render_s={seconds:.4f} peak_mb={mib:.2f}",
+                    print(f"round {r + 1}/{rounds} {generator:12} {method:8} render_s={seconds:.4f} peak_mb={mib:.2f}",
                           file=log, flush=True)
     return times, cpu, memory, triangles, rays
 
 
-def pictures(program, out_dir, log):
+def pictures(program, meshes, out_dir, log):
     """Tables 3 and 4: per model, B-spline beside subdivision x2, and beside Flat."""
     files = {}
-    for _, generator, *_ in MODELS:
+    for model in MODELS:
+        generator = model[1]
         for table, methods in (("table3", "bspline,subdiv:2"), ("table4", "bspline,flat")):
             name = f"{table}_{generator}.png"
-            render(program, ["--model", generator, "--compare", methods, "--size", "360x270", "--samples", "2",
+            render(program, [*source(model, meshes), "--compare", methods, "--size", "360x270", "--samples", "2",
                              "--out", os.path.join(out_dir, name)])
             files[(table, generator)] = name
             print(f"wrote {os.path.join(out_dir, name)}", file=log, flush=True)
@@ -124,18 +144,24 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add(f"- Machine: {platform.machine()}, {os.cpu_count()} hardware threads ({cpu_name()}), shared with other work;"
         f" {datetime.date.today().isoformat()}; 1-minute load average {loads[0]} before the renders and"
         f" {loads[1]} after them (2 means both cores busy with other work).")
-    add(f"- Each render: `bsn-render --model M --method X --size {args.size} --bounces 1 --threads {args.threads}`:"
+    add(f"- Each render: `bsn-render --model M --method X --size {args.size} --bounces 1 --threads {args.threads}`"
+        " (`--mesh FILE --up y` for the file models):"
         " the built-in stage (floor, two point lights with hard shadows, one mirror bounce on floor and model),"
         " one ray per pixel.")
     add("- Normals: bsnormal's defaults (vertex normals weighted by corner angle; the paper averaged the face"
-        " normals uniformly), crease angle 180 degrees except the Cone's own 60.")
+        " normals uniformly) computed from the positions, also for files with normals of their own; crease angle"
+        " 180 degrees (all smooth, as in the paper) except the Cone's own 60 and Magnolia's 70 (its petals are thin"
+        " closed shells: smoothed across their rims, top and bottom normals cancel to grazing ones, black stripes).")
     add("- `render_s` is the wall time of preparing the geometry (subdivision, bsnormal field, Embree BVH) and"
         " tracing; `peak_mb` the process's peak resident memory (VmHWM). One process per render.")
     add(f"- {args.rounds} rounds; in each, every model with every method, the order of the methods rotated from"
         " round to round. Times are medians over the rounds, ratios are of those medians, from this one run.")
     add("- Models: the paper's Ball (UV sphere 32x16), Torus (48x12), Cone (32 segments) and Icosphere (80) from"
-        " the project's generators. The paper's file models (Gourd, Magnolia, Unicorn, Monkey, Dolphin, Skull)"
-        " are not in these tables yet: bsn-render reads mesh files once bsnormal's mesh loader is merged.")
+        " the project's generators; Gourd, Magnolia, Monkey (Blender's Suzanne) and Dolphin from the shared test"
+        " meshes (`../shared/data/meshes`, provenance and licences in its SOURCES.md). The paper's Unicorn and"
+        " Skull were not found: the Stanford bunny at low resolution (`bunny_lowres.obj`, 3000 triangles, Stanford"
+        " terms) and `skull_low_resolution.obj` (10312 triangles, CC BY 3.0, from odedstein/meshes) stand in for"
+        " them, with more triangles than the paper's. Triangle counts are ours, the paper's in brackets.")
     add("")
     add("## Table 1: render time relative to Flat")
     add("")
@@ -143,11 +169,11 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("")
     add("| Model | Triangles | Flat (s) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " | Paper's B-spline | B-spline target |")
     add("|---|---:|---:|" + "---:|" * (len(METHODS) - 1) + "---:|---|")
-    for title, g, faces, paper_time, _ in MODELS:
+    for title, g, _, faces, paper_time, _ in MODELS:
         flat = median[g]["flat"]
         cells = [ratio_cell(median[g][m], flat) for m in METHODS[1:]]
         ok = median[g]["bspline"] / flat <= TIME_TARGET
-        add(f"| {title} | {triangles[(g, 'flat')]} | {flat:.3f} | " + " | ".join(cells) +
+        add(f"| {title} | {triangles[(g, 'flat')]} ({faces}) | {flat:.3f} | " + " | ".join(cells) +
             f" | {paper_time:.2f}x | {'met' if ok else 'MISSED'} |")
     add("")
     add("A ratio that differs from 1 by less than the spread of the times below is noise of the shared machine,"
@@ -183,7 +209,7 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("")
     add("| Model | Flat (MiB) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " | Paper's B-spline | B-spline target |")
     add("|---|---:|" + "---:|" * (len(METHODS) - 1) + "---:|---|")
-    for title, g, _, _, paper_memory in MODELS:
+    for title, g, _, _, _, paper_memory in MODELS:
         flat = peak[g]["flat"]
         cells = [ratio_cell(peak[g][m], flat) for m in METHODS[1:]]
         ok = peak[g]["bspline"] / flat <= MEMORY_TARGET
@@ -224,6 +250,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--program", required=True, help="the bsn-render executable")
     parser.add_argument("--out", default="docs/paper", help="folder for tables.md and the PNGs (default: docs/paper)")
+    parser.add_argument("--meshes", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared",
+                                                         "data", "meshes"),
+                        help="folder of the paper's file models (default: ../shared/data/meshes beside the repository)")
     parser.add_argument("--rounds", type=int, default=11, help="renders per model and method, >= 5 (default: 11)")
     parser.add_argument("--size", default="1024x768", help="picture size for Tables 1 and 2 (default: 1024x768)")
     parser.add_argument("--threads", type=int, default=0, help="render threads, 0: all (default: 0)")
@@ -233,9 +262,10 @@ def main():
     os.makedirs(args.out, exist_ok=True)
 
     load_before = load_average()
-    times, cpu, memory, triangles, rays = measure(args.program, args.rounds, args.size, args.threads, sys.stderr)
+    times, cpu, memory, triangles, rays = measure(args.program, args.meshes, args.rounds, args.size, args.threads,
+                                                  sys.stderr)
     loads = (load_before, load_average())
-    files = pictures(args.program, args.out, sys.stderr)
+    files = pictures(args.program, args.meshes, args.out, sys.stderr)
     path = os.path.join(args.out, "tables.md")
     median, peak = write_tables(path, args, times, cpu, memory, triangles, rays, files, loads)
 
