@@ -178,7 +178,7 @@ TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit, in any order", "[
                 INFO("method " << int(method) << (supplied ? ", supplied" : ""));
                 const auto field = NormalField::build(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
                 std::uniform_int_distribution<std::uint32_t> face(0, std::uint32_t(field.faceCount() - 1));
-                std::vector<Hit> hits(1001);  // odd: the pairwise kernels have a tail
+                std::vector<Hit> hits(1003);  // 8 k + 3: the batch kernels run groups of eight, a pair and one
                 for (Hit& h : hits) {
                     float u = unit(rng), v = unit(rng);
                     if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
