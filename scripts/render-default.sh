@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's run command: installs the dependencies, builds bsn-render and renders the default
-# comparison, flat | phong | bspline | Loop subdivision x2, on the seed paper's Ball and Torus,
+# comparison, flat | phong | bspline | Loop subdivision x2, on the seed paper's Ball, Monkey and Torus,
 # to docs/images/comparison.png (or the path given).
 # Usage: scripts/render-default.sh [out.png]   (build folder: $BUILD_DIR, default build/render)
 set -euo pipefail

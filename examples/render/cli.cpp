@@ -132,7 +132,7 @@ Usage:
   bsn-render [--scene FILE | --model NAME | --mesh PATH] [--method M | --compare M1,M2,...]
              [--size WxH] [--out FILE.png] [other flags]
 
-What to render (one of; default: the built-in scene, the seed paper's Ball and Torus on a floor):
+What to render (one of; default: the built-in scene, the paper's Ball, Monkey and Torus):
   --scene FILE          a scene file (format: docs/scene-format.md)
   --model NAME          one built-in model on the built-in stage (floor, two lights, camera):
                         ball (UV sphere 32x16), torus (48x12), cone (32), icosphere (80), plane
