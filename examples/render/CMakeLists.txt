@@ -66,62 +66,45 @@ if(BSNORMAL_BUILD_TESTS)
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
     catch_discover_tests(bsn_render_tests TEST_PREFIX "render.")
 
+    # One run of bsn-render, checked by tests/render_smoke.cmake (its header lists the checks):
+    #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [CHECKS -DEXPECT_...=value ...])
+    function(bsn_render_test name args)
+        cmake_parse_arguments(TEST "" "PROGRAM" "CHECKS" ${ARGN})
+        if(NOT TEST_PROGRAM)
+            set(TEST_PROGRAM $<TARGET_FILE:bsn-render>)
+        endif()
+        add_test(NAME render.bsn-render.${name}
+            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${TEST_PROGRAM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-${name}.png
+                    "-DARGS=${args}" ${TEST_CHECKS} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    endfunction()
+
     # The program itself: a tiny picture of the default scene with each method.
     foreach(method flat phong bspline pn subdiv:1)
         string(REPLACE ":" "" name ${method})
-        add_test(NAME render.bsn-render.${name}
-            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-${name}.png
-                    "-DARGS=--method;${method};--size;64x48"
-                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+        bsn_render_test(${name} "--method;${method};--size;64x48")
     endforeach()
-    add_test(NAME render.bsn-render.compare
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-compare.png
-                "-DARGS=--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
-                -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    add_test(NAME render.bsn-render.example_scene
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-example.png
-                "-DARGS=--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    # Errors: a clear message on stderr and a non-zero exit, no picture.
-    add_test(NAME render.bsn-render.bad_scene_file
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
-                "-DARGS=--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
-                "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    bsn_render_test(compare "--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
+                    CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
+    bsn_render_test(example_scene "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48")
     # Mesh files: a real one from the shared test meshes (y-up, per-corner normals, open), with
-    # each of its options, and files the loader refuses.
+    # each of its options.
     set(TEST_MESHES ${PROJECT_SOURCE_DIR}/../shared/data/meshes)
     cmake_path(NORMAL_PATH TEST_MESHES)
-    add_test(NAME render.bsn-render.mesh_file
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-mesh.png
-                "-DARGS=--mesh;${TEST_MESHES}/dolphins.obj;--up;y;--compare;bspline,subdiv:1;--size;64x48"
-                -DEXPECT_PICTURES=2 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=48
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    add_test(NAME render.bsn-render.mesh_file_normals
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-normals.png
-                "-DARGS=--mesh;${TEST_MESHES}/suzanne.obj;--normals;file;--crease;60;--method;pn;--size;64x48"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    add_test(NAME render.bsn-render.bad_mesh_file
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
-                "-DARGS=--mesh;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.obj" "-DEXPECT_ERROR=bad.obj:4: vertex index 9 in face is out of range"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
-    add_test(NAME render.bsn-render.missing_mesh_file
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
-                "-DARGS=--mesh;no-such-mesh.obj" "-DEXPECT_ERROR=no-such-mesh.obj"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    bsn_render_test(mesh_file "--mesh;${TEST_MESHES}/dolphins.obj;--up;y;--compare;bspline,subdiv:1;--size;64x48"
+                    CHECKS -DEXPECT_PICTURES=2 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=48)
+    bsn_render_test(mesh_file_normals "--mesh;${TEST_MESHES}/suzanne.obj;--normals;file;--crease;60;--method;pn;--size;64x48")
     # The installed program renders the default scene with the Monkey from the install tree's data.
     if(BSNORMAL_INSTALL)
         set(installed_prefix ${PROJECT_BINARY_DIR}/tests/package-prefix)
-        add_test(NAME render.bsn-render.installed
-            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${installed_prefix}/${CMAKE_INSTALL_BINDIR}/bsn-render
-                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-installed.png "-DARGS=--method;bspline;--size;32x24"
-                    -DEXPECT_FILE=${installed_prefix}/${INSTALLED_DATA_DIR}/models/suzanne.obj
-                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+        bsn_render_test(installed "--method;bspline;--size;32x24" PROGRAM ${installed_prefix}/${CMAKE_INSTALL_BINDIR}/bsn-render
+                        CHECKS -DEXPECT_FILE=${installed_prefix}/${INSTALLED_DATA_DIR}/models/suzanne.obj)
         set_tests_properties(render.bsn-render.installed PROPERTIES FIXTURES_REQUIRED bsnormal_installed)
     endif()
-    add_test(NAME render.bsn-render.bad_flag
-        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bsn-render> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-bad.png
-                "-DARGS=--method;gouraud" "-DEXPECT_ERROR=unknown method 'gouraud'"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+    # Errors: a clear message on stderr and a non-zero exit, no picture.
+    bsn_render_test(bad_scene_file "--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
+                    CHECKS "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'")
+    bsn_render_test(bad_mesh_file "--mesh;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.obj"
+                    CHECKS "-DEXPECT_ERROR=bad.obj:4: vertex index 9 in face is out of range")
+    bsn_render_test(missing_mesh_file "--mesh;no-such-mesh.obj" CHECKS "-DEXPECT_ERROR=no-such-mesh.obj")
+    bsn_render_test(bad_flag "--method;gouraud" CHECKS "-DEXPECT_ERROR=unknown method 'gouraud'")
 endif()

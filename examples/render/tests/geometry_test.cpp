@@ -1,5 +1,6 @@
 // Objects made ready to trace: transforms baked in, subdivision, fit, the floor's own method.
 #include "builtin_scenes.hpp"
+#include "edge_counts.hpp"
 #include "geometry.hpp"
 #include "scene_mesh.hpp"
 
@@ -60,11 +61,8 @@ TEST_CASE("prepareObjects: subdivision closes seams first, so the cone stays clo
     // treat every side edge as an open boundary and fray the cone into strips.
     const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject cone\n", "t", ".");
     const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("subdiv:1"));
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-    for (const glm::uvec3& t : objects[0].mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
-    int boundary = 0;
-    for (const auto& [edge, n] : uses) boundary += n != 2;
     CHECK(objects[0].mesh.triangles.size() == 4 * 62);
-    CHECK(boundary == 0);
+    const std::map<int, int> edges = test::edgesByFaceCount(objects[0].mesh.triangles);
+    CHECK(edges.size() == 1);  // every edge has two faces
+    CHECK(edges.begin()->first == 2);
 }

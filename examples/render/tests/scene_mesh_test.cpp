@@ -1,11 +1,11 @@
 // Where an object's triangles come from: generators at the paper's face counts, mesh files through
 // bsnormal::loadMesh with their seams rejoined unless their own normals are asked for.
 #include "scene_mesh.hpp"
+
+#include "edge_counts.hpp"
 #include "temp_file.hpp"
 
 #include <catch2/catch.hpp>
-
-#include <map>
 
 using namespace bsn_render;
 using bsn_render::test::TempFile;
@@ -33,14 +33,6 @@ MeshSource file(const TempFile& f, bool fileNormals = false) {
     return {MeshSource::Kind::File, f.path().filename().string(), f.path(), fileNormals};
 }
 
-int boundaryEdges(const bsnormal::Mesh& mesh) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-    for (const glm::uvec3& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
-    int boundary = 0;
-    for (const auto& [edge, n] : uses) boundary += n == 1;
-    return boundary;
-}
 
 }  // namespace
 
@@ -60,7 +52,7 @@ TEST_CASE("loadSceneMesh: a file's per-face normals are dropped and its split ve
     CHECK(computed.mesh.positions.size() == 4);
     CHECK(computed.mesh.triangles.size() == 4);
     CHECK(computed.mesh.normals.empty());   // bsnormal computes them
-    CHECK(boundaryEdges(computed.mesh) == 0);  // closed again: smooth across every edge
+    CHECK(test::boundaryEdges(computed.mesh.triangles) == 0);  // closed again: smooth across every edge
     CHECK(computed.creaseDegrees == 180.f);
 }
 
@@ -70,7 +62,7 @@ TEST_CASE("loadSceneMesh: 'normals file' keeps the file's normals and the vertic
     CHECK(own.mesh.positions.size() == 12);
     REQUIRE(own.mesh.normals.size() == 12);
     CHECK(own.mesh.normals[0] == glm::vec3(0, 0, -1));
-    CHECK(boundaryEdges(own.mesh) == 12);  // the file's hard edges stay hard
+    CHECK(test::boundaryEdges(own.mesh.triangles) == 12);  // the file's hard edges stay hard
 }
 
 TEST_CASE("loadSceneMesh: bad mesh files are errors naming the file", "[scene mesh][bad input]") {
@@ -103,5 +95,5 @@ TEST_CASE("loadSceneMesh: the paper's Monkey (suzanne.obj) as the default scene 
     CHECK(monkey.mesh.normals.empty());
     // The file's 42 open boundary edges (around the eyes), none more: its per-corner normals split
     // vertices, and the split is rejoined; the two eye corners that only touch stay apart.
-    CHECK(boundaryEdges(monkey.mesh) == 42);
+    CHECK(test::boundaryEdges(monkey.mesh.triangles) == 42);
 }

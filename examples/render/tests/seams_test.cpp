@@ -1,23 +1,13 @@
 // rejoinSeams: split vertices rejoined along coincident edges, nothing else merged.
 #include "seams.hpp"
 
-#include <catch2/catch.hpp>
+#include "edge_counts.hpp"
 
-#include <map>
+#include <catch2/catch.hpp>
 
 using namespace bsn_render;
 
 namespace {
-
-// Edges used by one face only.
-int boundaryEdges(const bsnormal::Mesh& mesh) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-    for (const glm::uvec3& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
-    int boundary = 0;
-    for (const auto& [edge, n] : uses) boundary += n == 1;
-    return boundary;
-}
 
 // A tetrahedron as per-face normals leave it after loading: three vertices of its own per face.
 bsnormal::Mesh faceSplitTetrahedron() {
@@ -39,11 +29,11 @@ bsnormal::Mesh faceSplitTetrahedron() {
 
 TEST_CASE("rejoinSeams: a mesh split at every vertex becomes closed again", "[seams]") {
     const bsnormal::Mesh split = faceSplitTetrahedron();
-    REQUIRE(boundaryEdges(split) == 12);
+    REQUIRE(test::boundaryEdges(split.triangles) == 12);
     const bsnormal::Mesh joined = rejoinSeams(split);
     CHECK(joined.positions.size() == 4);
     CHECK(joined.triangles.size() == 4);
-    CHECK(boundaryEdges(joined) == 0);
+    CHECK(test::boundaryEdges(joined.triangles) == 0);
     CHECK(joined.normals.empty());
     // The first copy of each corner keeps its place: faces still name the same positions.
     for (std::size_t f = 0; f < 4; ++f)
