@@ -210,11 +210,18 @@ def main():
     irregular = families(rows, True)
     if irregular:
         sums = {reg: sum(pick(rows, f, 0, reg, "bspline")["mean_deg"] for f in irregular) for reg in ("uniform", "area", "angle")}
+        best = min(sums, key=sums.get)
         w("On the irregular meshes BSpline's summed mean error is " +
-          ", ".join(f"{reg} {sums[reg]:.2f}°" for reg in sums) +
-          ": angle weighting is the most accurate there, and it is exact on the cylinder, where uniform")
-        w("weighting tilts the boundary normals. Uniform is ahead on the regular UV meshes only. The default is")
-        w("therefore `VertexWeighting::Angle` (Thürmer and Wüthrich 1998).")
+          ", ".join(f"{reg} {sums[reg]:.2f}°" for reg in sums) + f": {best} weighting is the most accurate there.")
+        cylinder = {reg: pick(rows, "cylinder", 0, reg, "bspline") for reg in ("uniform", "angle")}
+        if all(cylinder.values()) and cylinder["angle"]["mean_deg"] < EXACT <= cylinder["uniform"]["mean_deg"]:
+            w("Angle weighting is also exact on the cylinder, where uniform weighting tilts the boundary normals.")
+        if best == DEFAULT:
+            w(f"The default is therefore `VertexWeighting::{DEFAULT.capitalize()}` (Thürmer and Wüthrich 1998).")
+        else:
+            w(f"The default, `VertexWeighting::{DEFAULT.capitalize()}`, is not the most accurate in this run.")
+            misses.append(f"default weighting: {DEFAULT} is not the most accurate on the irregular meshes"
+                          f" ({best} {sums[best]:.2f}° against {sums[DEFAULT]:.2f}°)")
     w("")
 
     # ---- Full tables ------------------------------------------------------------------------------
