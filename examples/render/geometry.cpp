@@ -52,7 +52,6 @@ TraceObject prepare(const SceneObject& object, const SceneMesh& source, const Sc
     toWorld = toWorld * upright;
 
     TraceObject result;
-    result.method = method;
     result.material = scene.materials.at(object.material);
     if (method.subdivisions > 0) {
         // Loop subdivision smooths across shared edges only: seams are closed first, or every

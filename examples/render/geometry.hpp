@@ -18,8 +18,7 @@ struct TraceObject {
     /// so the field's normals are world-space normals of the transformed shape (a non-uniform
     /// scale included) and the tracer needs no normal matrix.
     bsnormal::Mesh mesh;
-    bsnormal::NormalField field;  ///< over `mesh`, for `method.normals`
-    ShadingMethod method;
+    bsnormal::NormalField field;  ///< over `mesh`, with the object's method's normals
     bool ownMethod = false;  ///< the scene names this object's method (a floor: flat), not the run
     Material material;
 };

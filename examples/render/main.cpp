@@ -48,53 +48,39 @@ Scene chooseScene(const CommandLine& cli) {
     return defaultScene();
 }
 
-struct Variant {
-    ShadingMethod method;
-    bool terminatorOffset;
-};
-
-std::vector<Variant> variants(const CommandLine& cli) {
-    std::vector<Variant> result;
-    for (const ShadingMethod& m : cli.methods) {
-        if (cli.terminator != CommandLine::Terminator::On) result.push_back({m, false});
-        if (cli.terminator != CommandLine::Terminator::Off) result.push_back({m, true});
-    }
+// The terminator settings to render each method with: off, on, or both side by side.
+std::vector<bool> terminatorOffsets(const CommandLine& cli) {
+    std::vector<bool> result;
+    if (cli.terminator != CommandLine::Terminator::On) result.push_back(false);
+    if (cli.terminator != CommandLine::Terminator::Off) result.push_back(true);
     return result;
 }
 
 /// One picture and what it cost.
 struct Rendered {
     Image picture;
-    std::size_t triangles = 0, fieldBytes = 0;
     RayCounts rays;
-    double prepareSeconds = 0, bvhSeconds = 0, traceSeconds = 0, cpuSeconds = 0;
-    double wallSeconds() const { return prepareSeconds + bvhSeconds + traceSeconds; }
+    double bvhSeconds = 0, traceSeconds = 0, cpuSeconds = 0;
 };
 
-Rendered render(const Scene& scene, const std::vector<SceneMesh>& meshes, const Variant& variant, const CommandLine& cli) {
+Rendered render(const Scene& scene, const std::vector<TraceObject>& objects, const ShadingMethod& method,
+                bool terminatorOffset, const CommandLine& cli) {
     Rendered r;
     const Clock::time_point start = Clock::now();
     const double cpuStart = cpuSeconds();
-    const std::vector<TraceObject> objects = prepareObjects(scene, meshes, variant.method);
-    const Clock::time_point prepared = Clock::now();
-    const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), variant.terminatorOffset}, cli.threads);
+    const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), terminatorOffset}, cli.threads);
     const Clock::time_point built = Clock::now();
-    const std::string title = variant.method.name() + (variant.terminatorOffset ? "" : " (terminator off)");
+    const std::string title = method.name() + (terminatorOffset ? "" : " (terminator off)");
     r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""}, &r.rays);
-    const Clock::time_point traced = Clock::now();
-
+    r.traceSeconds = seconds(built, Clock::now());
+    r.bvhSeconds = seconds(start, built);
     r.cpuSeconds = cpuSeconds() - cpuStart;
-    r.prepareSeconds = seconds(start, prepared);
-    r.bvhSeconds = seconds(prepared, built);
-    r.traceSeconds = seconds(built, traced);
-    r.triangles = triangleCount(objects);
-    for (const TraceObject& o : objects) r.fieldBytes += o.field.memoryBytes();
     return r;
 }
 
-std::string label(const Variant& variant, std::size_t triangles, bool showTerminator) {
-    std::string text = variant.method.label();
-    if (showTerminator) text += variant.terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
+std::string label(const ShadingMethod& method, bool terminatorOffset, std::size_t triangles, bool showTerminator) {
+    std::string text = method.label();
+    if (showTerminator) text += terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
     return text + "\n" + std::to_string(triangles) + " TRIANGLES";
 }
 
@@ -105,16 +91,30 @@ int run(const CommandLine& cli) {
     std::vector<Image> pictures;
     std::vector<std::string> labels;
     double renderSeconds = 0.0;
-    for (const Variant& variant : variants(cli)) {
-        Rendered r = render(scene, meshes, variant, cli);
-        std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
-                    "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
-                    variant.method.name().c_str(), variant.terminatorOffset ? "on" : "off", r.triangles,
-                    double(r.fieldBytes) / 1024.0, r.prepareSeconds, r.bvhSeconds, r.traceSeconds, r.cpuSeconds,
-                    (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow, (unsigned long long)r.rays.reflection);
-        renderSeconds += r.wallSeconds();
-        labels.push_back(label(variant, r.triangles, cli.terminator == CommandLine::Terminator::Both));
-        pictures.push_back(std::move(r.picture));
+    for (const ShadingMethod& method : cli.methods) {
+        // Prepared once per method (subdivision, normal fields): the terminator setting only
+        // changes where shadow rays start, so a second picture of the method reuses the objects
+        // and reports prepare_s=0.
+        const Clock::time_point start = Clock::now();
+        const double cpuStart = cpuSeconds();
+        const std::vector<TraceObject> objects = prepareObjects(scene, meshes, method);
+        double prepareSeconds = seconds(start, Clock::now()), prepareCpuSeconds = cpuSeconds() - cpuStart;
+        const std::size_t triangles = triangleCount(objects);
+        std::size_t fieldBytes = 0;
+        for (const TraceObject& o : objects) fieldBytes += o.field.memoryBytes();
+
+        for (const bool terminatorOffset : terminatorOffsets(cli)) {
+            Rendered r = render(scene, objects, method, terminatorOffset, cli);
+            std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
+                        "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
+                        method.name().c_str(), terminatorOffset ? "on" : "off", triangles, double(fieldBytes) / 1024.0,
+                        prepareSeconds, r.bvhSeconds, r.traceSeconds, prepareCpuSeconds + r.cpuSeconds,
+                        (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow, (unsigned long long)r.rays.reflection);
+            renderSeconds += prepareSeconds + r.bvhSeconds + r.traceSeconds;
+            prepareSeconds = prepareCpuSeconds = 0.0;
+            labels.push_back(label(method, terminatorOffset, triangles, cli.terminator == CommandLine::Terminator::Both));
+            pictures.push_back(std::move(r.picture));
+        }
     }
 
     const int columns = cli.columns > 0 ? cli.columns : std::min<int>(4, int(pictures.size()));
