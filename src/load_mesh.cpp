@@ -226,7 +226,7 @@ Mesh parseMesh(std::string_view bytes, MeshFormat format, const std::string& nam
     Mesh mesh;
     switch (format) {
     case MeshFormat::Obj:
-        mesh = readObj(bytes, name);
+        mesh = readObj(bytes, name, options.keepNormals);
         break;
     case MeshFormat::Ply:
         mesh = readPly(bytes, name);
@@ -240,6 +240,7 @@ Mesh parseMesh(std::string_view bytes, MeshFormat format, const std::string& nam
     }
     if (mesh.triangles.empty())
         failFile(name, "no faces (" + std::to_string(mesh.positions.size()) + " vertices and no face)");
+    if (!options.keepNormals) mesh.normals = {};
     if (options.weldDistance >= 0.0f) weldVertices(mesh, options.weldDistance);
     return mesh;
 }

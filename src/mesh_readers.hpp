@@ -21,8 +21,9 @@ enum class MeshFormat : std::uint8_t { Obj, Ply, Off, Stl };
 Mesh parseMesh(std::string_view bytes, MeshFormat format, const std::string& name, const LoadOptions& options);
 
 /// The readers, as parseMesh calls them: the bytes are not empty. They return what the file
-/// says (STL corners merged by identical position), possibly without faces.
-Mesh readObj(std::string_view bytes, const std::string& name);
+/// says (STL corners merged by identical position), possibly without faces. `keepNormals`: as
+/// LoadOptions::keepNormals (the other formats' normals are per vertex: parseMesh drops them).
+Mesh readObj(std::string_view bytes, const std::string& name, bool keepNormals);
 Mesh readPly(std::string_view bytes, const std::string& name);
 Mesh readOff(std::string_view bytes, const std::string& name);
 Mesh readStl(std::string_view bytes, const std::string& name);

@@ -26,7 +26,8 @@ bool contains(std::span<const std::string_view> list, std::string_view word) {
 
 class ObjReader {
 public:
-    ObjReader(std::string_view bytes, const std::string& name) : lines_(bytes, name) {}
+    ObjReader(std::string_view bytes, const std::string& name, bool keepNormals)
+        : lines_(bytes, name), everyCornerHasNormal_(keepNormals) {}
 
     Mesh read() {
         while (lines_.next()) {
@@ -221,11 +222,13 @@ private:
     std::size_t texcoordCount_ = 0;
     std::vector<glm::uvec3> triangles_;
     std::vector<glm::uvec3> cornerNormals_;  // normal index of each corner, while every corner has one
-    bool everyCornerHasNormal_ = true;
+    bool everyCornerHasNormal_;               // so far, and the normals are wanted at all
 };
 
 }  // namespace
 
-Mesh readObj(std::string_view bytes, const std::string& name) { return ObjReader(bytes, name).read(); }
+Mesh readObj(std::string_view bytes, const std::string& name, bool keepNormals) {
+    return ObjReader(bytes, name, keepNormals).read();
+}
 
 }  // namespace bsnormal::detail

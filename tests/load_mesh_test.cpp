@@ -124,6 +124,30 @@ TEST_CASE("loadMesh OBJ: vn is used; a vertex with two normals becomes two verti
     CHECK(test::isUnit(NormalField::build(mesh.view()).evaluateNormal(1, {0.2f, 0.3f})));
 }
 
+TEST_CASE("loadMesh: keepNormals false drops the file's normals before they split vertices", "[load][obj][ply]") {
+    // The OBJ of the test above: with its normals, vertex 1 would be two vertices.
+    const std::string obj = kSquare + "v 5 5 5\nvn 0 0 1\nvn 0 0.6 0.8\nf 1//1 2//1 3//1\nf 1//2 3//1 4//2\n";
+    const Mesh mesh = loadText("normals.obj", obj, {.keepNormals = false});
+    CHECK(mesh.normals.empty());
+    CHECK(mesh.positions.size() == 5);  // the file's vertices, the unused one included
+    CHECK(mesh.triangles[0] == glm::uvec3(0, 1, 2));
+    CHECK(mesh.triangles[1] == glm::uvec3(0, 2, 3));
+    // Still read and checked: a zero-length normal or a bad normal index is an error.
+    CHECK_THAT(errorOf("zero.obj", kSquare + "vn 0 0 0\nf 1//1 2//1 3//1\n", {.keepNormals = false}),
+               Contains("zero.obj:5:") && Contains("normal has zero length"));
+    CHECK_THAT(errorOf("index.obj", kSquare + "vn 0 0 1\nf 1//1 2//2 3//1\n", {.keepNormals = false}),
+               Contains("index.obj:6:"));
+
+    const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                            "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                            "0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n";
+    CHECK(loadText("normals.ply", ply).normals.size() == 3);
+    const Mesh plain = loadText("normals.ply", ply, {.keepNormals = false});
+    CHECK(plain.normals.empty());
+    CHECK(plain.positions.size() == 3);
+}
+
 TEST_CASE("loadMesh OBJ: v/vt/vn corners; normals dropped when some corners have none", "[load][obj]") {
     const std::string head = kSquare + "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n";
     const Mesh all = loadText("all.obj", head + "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/2/1\n");

@@ -1,6 +1,5 @@
 #include "scene_mesh.hpp"
 
-#include "seams.hpp"
 #include "surfaces.hpp"
 
 #include <stdexcept>
@@ -26,19 +25,15 @@ SceneMesh plane() {
 }
 
 // Every vertex the file writes is kept (no welding): the file's own topology, seams included.
-// Its normals are used only when asked for; otherwise the copies of a vertex that the loader
-// made for them (one per normal an OBJ gives it) are rejoined, so that bsnormal computes its
-// normals over the file's topology, like the generators'.
+// Its normals are used only when asked for; otherwise the loader drops them before they split
+// any vertex (an OBJ's corner normals would), and bsnormal computes normals over the file's
+// topology, like the generators'.
 SceneMesh fromFile(const MeshSource& source) {
     SceneMesh result;
-    result.mesh = bsnormal::loadMesh(source.path);
-    if (source.fileNormals) {
-        if (result.mesh.normals.empty())
-            throw std::runtime_error(source.path.string() + ": 'normals file', but the file has no normal for every vertex "
-                                     "(or face corner); leave the normals to bsnormal");
-    } else if (!result.mesh.normals.empty()) {
-        result.mesh = rejoinSeams(result.mesh);
-    }
+    result.mesh = bsnormal::loadMesh(source.path, {.keepNormals = source.fileNormals});
+    if (source.fileNormals && result.mesh.normals.empty())
+        throw std::runtime_error(source.path.string() + ": 'normals file', but the file has no normal for every vertex "
+                                 "(or face corner); leave the normals to bsnormal");
     return result;
 }
 

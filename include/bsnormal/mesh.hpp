@@ -33,6 +33,11 @@ struct LoadOptions {
     /// a mesh has one normal per vertex, and a seam with two normals is a hard edge. Must not be
     /// NaN or infinite.
     float weldDistance = -1.0f;
+    /// Whether the mesh gets the file's vertex normals. false: they are read and checked like the
+    /// rest of the file, then dropped before they shape anything: mesh vertex i is then the file's
+    /// vertex i in every format (OBJ corner normals split no vertex), for a build that computes
+    /// its normals over the file's own topology.
+    bool keepNormals = true;
 };
 
 /// Reads a triangle mesh from an OBJ, PLY (ASCII or binary), OFF or STL (ASCII or binary) file,
@@ -44,7 +49,8 @@ struct LoadOptions {
 /// are kept when it has them for every vertex. Cost is linear in the file's size.
 ///
 /// Vertices: mesh vertex i is the file's vertex i, with these exceptions. OBJ gives normals to
-/// face corners: when every corner has one, each distinct (position, normal) pair becomes a
+/// face corners: when every corner has one (and LoadOptions::keepNormals), each distinct
+/// (position, normal) pair becomes a
 /// vertex, in order of first use, and positions no face uses are dropped (they have no normal);
 /// when only some corners have one, the file's normals are dropped. STL has no shared vertices:
 /// its corners are merged where their positions are identical. Then LoadOptions::weldDistance.

@@ -1,5 +1,5 @@
 // Where an object's triangles come from: generators at the paper's face counts, mesh files through
-// bsnormal::loadMesh with their seams rejoined unless their own normals are asked for.
+// bsnormal::loadMesh, their normals dropped before they split vertices unless they are asked for.
 #include "scene_mesh.hpp"
 
 #include "edge_counts.hpp"
@@ -46,13 +46,13 @@ TEST_CASE("loadSceneMesh: the paper's models at the paper's face counts", "[scen
     CHECK(loadSceneMesh({MeshSource::Kind::Generator, "cone", {}}).creaseDegrees == 60.f);
 }
 
-TEST_CASE("loadSceneMesh: a file's per-face normals are dropped and its split vertices rejoined", "[scene mesh]") {
+TEST_CASE("loadSceneMesh: a file's per-face normals are dropped and split no vertex", "[scene mesh]") {
     const TempFile obj("tetrahedron.obj", kFaceNormalTetrahedron);
     const SceneMesh computed = loadSceneMesh(file(obj));
     CHECK(computed.mesh.positions.size() == 4);
     CHECK(computed.mesh.triangles.size() == 4);
     CHECK(computed.mesh.normals.empty());   // bsnormal computes them
-    CHECK(test::boundaryEdges(computed.mesh.triangles) == 0);  // closed again: smooth across every edge
+    CHECK(test::boundaryEdges(computed.mesh.triangles) == 0);  // closed: smooth across every edge
     CHECK(computed.creaseDegrees == 180.f);
 }
 
@@ -94,6 +94,6 @@ TEST_CASE("loadSceneMesh: the paper's Monkey (suzanne.obj) as the default scene 
     CHECK(monkey.mesh.triangles.size() == 968);  // the paper's count
     CHECK(monkey.mesh.normals.empty());
     // The file's 42 open boundary edges (around the eyes), none more: its per-corner normals split
-    // vertices, and the split is rejoined; the two eye corners that only touch stay apart.
+    // no vertex, and the two eye corners that only touch stay apart, as the file has them.
     CHECK(test::boundaryEdges(monkey.mesh.triangles) == 42);
 }
