@@ -187,11 +187,7 @@ bool startsWith(std::string_view s, std::string_view prefix) { return s.substr(0
 // The format the bytes unmistakably are, by their first statement, or none. Used only to say
 // "this .obj file is a PLY file"; each reader checks its own format fully.
 std::optional<MeshFormat> recognize(std::string_view bytes) {
-    if (bytes.size() >= 84) {
-        std::uint64_t count = 0;  // binary STL's triangle count: little-endian, at byte 80
-        for (int i = 3; i >= 0; --i) count = count << 8 | static_cast<unsigned char>(bytes[80 + i]);
-        if (84 + 50 * count == bytes.size()) return MeshFormat::Stl;
-    }
+    if (hasBinaryStlSize(bytes)) return MeshFormat::Stl;
     if (startsWith(bytes, "ply\n") || startsWith(bytes, "ply\r\n")) return MeshFormat::Ply;
     // The first word after blank and '#' comment lines (OBJ and OFF both have those).
     std::size_t at = 0;

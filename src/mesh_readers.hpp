@@ -28,12 +28,34 @@ Mesh readPly(std::string_view bytes, const std::string& name);
 Mesh readOff(std::string_view bytes, const std::string& name);
 Mesh readStl(std::string_view bytes, const std::string& name);
 
+/// Whether the bytes have binary STL's size: 84 + 50 n bytes for the triangle count n at byte 80.
+bool hasBinaryStlSize(std::string_view bytes);
+
 /// Merges vertices within `distance` (>= 0, finite) as LoadOptions::weldDistance describes;
 /// removes the merged ones and renumbers the triangles. Expected linear time.
 void weldVertices(Mesh& mesh, float distance);
 
 /// The most vertices and triangles a mesh may have: indices are 32-bit.
 inline constexpr std::uint64_t kMaxElements = 0xffffffffu;
+
+/// A polygon split into the fan of triangles (first, previous, v) from its first corner, as the
+/// OFF and PLY readers store faces: add() each corner in order.
+struct PolygonFan {
+    std::uint32_t first = 0, previous = 0;
+    std::uint64_t corners = 0;
+    /// Adds the next corner and, from the third on, its triangle. False, adding nothing, when the
+    /// mesh already has kMaxElements triangles.
+    bool add(std::uint32_t v, std::vector<glm::uvec3>& triangles) {
+        if (corners == 0) first = v;
+        if (corners >= 2) {
+            if (triangles.size() == kMaxElements) return false;
+            triangles.push_back({first, previous, v});
+        }
+        previous = v;
+        ++corners;
+        return true;
+    }
+};
 
 /// Messages: "bsnormal: <name>: <what>", "bsnormal: <name>:<line>: <what>",
 /// "bsnormal: <name>: byte <offset>: <what>".

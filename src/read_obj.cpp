@@ -5,6 +5,7 @@
 
 #include "mesh_readers.hpp"
 #include "text_scanner.hpp"
+#include "validate.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -79,8 +80,7 @@ private:
 
     void readNormal(Tokens& tokens) {
         const glm::vec3 n = readTriple(tokens, "normal");
-        const double x = n.x, y = n.y, z = n.z;
-        if (x * x + y * y + z * z == 0.0) lines_.fail("normal has zero length");
+        if (hasZeroLength(n)) lines_.fail("normal has zero length");
         normals_.push_back(n);
     }
 

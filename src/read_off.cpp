@@ -6,6 +6,7 @@
 
 #include "mesh_readers.hpp"
 #include "text_scanner.hpp"
+#include "validate.hpp"
 
 #include <algorithm>
 
@@ -92,8 +93,7 @@ private:
         mesh.positions.push_back({value[0], value[1], value[2]});
         if (!hasNormals_) return;
         const glm::vec3 normal(value[3], value[4], value[5]);
-        const double x = normal.x, y = normal.y, z = normal.z;
-        if (x * x + y * y + z * z == 0.0) lines_.fail("normal of " + what() + " has zero length");
+        if (hasZeroLength(normal)) lines_.fail("normal of " + what() + " has zero length");
         mesh.normals.push_back(normal);
     }
 
@@ -106,7 +106,7 @@ private:
         tokens_.next(token);
         const std::int64_t n = lines_.toInteger(token, [&] { return "vertex count of " + what(); });
         if (n < 3) lines_.fail(what() + " has " + std::string(token) + " vertices, at least 3 needed");
-        std::uint32_t first = 0, previous = 0;
+        PolygonFan fan;
         for (std::int64_t k = 0; k < n; ++k) {
             if (!tokens_.next(token))
                 lines_.fail("truncated line: " + what() + " has " + std::to_string(k) + " of its " + std::to_string(n) +
@@ -115,13 +115,7 @@ private:
             if (index < 0 || std::uint64_t(index) >= vertexCount_)
                 lines_.fail(what() + " refers to vertex " + std::string(token) + ", but the file has " +
                             std::to_string(vertexCount_) + " vertices");
-            const auto v = static_cast<std::uint32_t>(index);
-            if (k == 0) first = v;
-            if (k >= 2) {
-                if (mesh.triangles.size() == kMaxElements) lines_.fail("more than 4294967295 triangles");
-                mesh.triangles.push_back({first, previous, v});
-            }
-            previous = v;
+            if (!fan.add(static_cast<std::uint32_t>(index), mesh.triangles)) lines_.fail("more than 4294967295 triangles");
         }
         int colors = 0;
         while (tokens_.next(token)) {

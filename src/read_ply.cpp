@@ -5,6 +5,7 @@
 
 #include "mesh_readers.hpp"
 #include "text_scanner.hpp"
+#include "validate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -348,19 +349,13 @@ void readPolygon(Source& source, const Property& p, std::uint64_t face, std::uin
     if (n < 3)
         source.fail("face " + std::to_string(face) + " has " + std::to_string(std::int64_t(n)) +
                     " vertices, at least 3 needed");
-    std::uint32_t first = 0, previous = 0;
+    PolygonFan fan;
     for (std::uint64_t k = 0; k < std::uint64_t(n); ++k) {
         const double index = source.scalar(p.type, p.name);
         if (index < 0 || index >= double(vertexCount))
             source.fail("face " + std::to_string(face) + " refers to vertex " + std::to_string(std::int64_t(index)) +
                         ", but the file has " + std::to_string(vertexCount) + " vertices");
-        const auto v = static_cast<std::uint32_t>(index);
-        if (k == 0) first = v;
-        if (k >= 2) {
-            if (mesh.triangles.size() == kMaxElements) source.fail("more than 4294967295 triangles");
-            mesh.triangles.push_back({first, previous, v});
-        }
-        previous = v;
+        if (!fan.add(static_cast<std::uint32_t>(index), mesh.triangles)) source.fail("more than 4294967295 triangles");
     }
 }
 
@@ -405,10 +400,9 @@ Mesh readBody(const Header& header, const Layout& layout, std::size_t available,
             if (!isVertex) continue;
             mesh.positions.push_back({vertex[0], vertex[1], vertex[2]});
             if (hasNormals) {
-                const double x = vertex[3], y = vertex[4], z = vertex[5];
-                if (x * x + y * y + z * z == 0.0)
-                    source.failRecord("normal of vertex " + std::to_string(i) + " has zero length");
-                mesh.normals.push_back({vertex[3], vertex[4], vertex[5]});
+                const glm::vec3 normal(vertex[3], vertex[4], vertex[5]);
+                if (hasZeroLength(normal)) source.failRecord("normal of vertex " + std::to_string(i) + " has zero length");
+                mesh.normals.push_back(normal);
             }
         }
     }

@@ -151,11 +151,15 @@ private:
 
 }  // namespace
 
+bool hasBinaryStlSize(std::string_view bytes) {
+    return bytes.size() >= kHeaderBytes &&
+           kHeaderBytes + kTriangleBytes * std::uint64_t(littleEndian32(bytes, 80)) == bytes.size();
+}
+
 Mesh readStl(std::string_view bytes, const std::string& name) {
     const bool startsWithSolid = bytes.size() >= 5 && equalNoCase(bytes.substr(0, 5), "solid");
     Mesh mesh;
-    if (bytes.size() >= kHeaderBytes &&
-        kHeaderBytes + kTriangleBytes * std::uint64_t(littleEndian32(bytes, 80)) == bytes.size()) {
+    if (hasBinaryStlSize(bytes)) {
         mesh = readBinary(bytes, name);
     } else if (startsWithSolid && !hasBinaryBytes(bytes.substr(0, 1024))) {
         mesh = AsciiReader(bytes, name).read();

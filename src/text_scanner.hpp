@@ -18,38 +18,11 @@ namespace bsnormal::detail {
 
 enum class NumberError { None, Syntax, NotFinite, OutOfRange };
 
-/// Parses a whole token as a float: decimal or scientific, an optional leading '+'. NaN and
-/// infinity are NotFinite. A value beyond float's range is OutOfRange; one below the smallest
-/// float rounds to a denormal or zero (it is a valid number that float cannot resolve).
-inline NumberError parseFloat(std::string_view token, float& value) {
-    // std::from_chars takes no '+', and a second sign after it must still fail.
-    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
-    const char* end = token.data() + token.size();
-    auto [ptr, ec] = std::from_chars(token.data(), end, value);
-    if (ec == std::errc::invalid_argument || ptr != end) return NumberError::Syntax;
-    if (ec == std::errc::result_out_of_range) {
-        // Either too large for float or too small: double tells which.
-        double wide = 0.0;
-        auto [wptr, wec] = std::from_chars(token.data(), end, wide);
-        if (wec != std::errc() || wptr != end || std::abs(wide) > double(std::numeric_limits<float>::max()))
-            return NumberError::OutOfRange;
-        value = static_cast<float>(wide);
-    }
-    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
-}
-
-/// As parseFloat, for double.
-inline NumberError parseDouble(std::string_view token, double& value) {
-    if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
-    const char* end = token.data() + token.size();
-    auto [ptr, ec] = std::from_chars(token.data(), end, value);
-    if (ec == std::errc::invalid_argument || ptr != end) return NumberError::Syntax;
-    if (ec == std::errc::result_out_of_range) return NumberError::OutOfRange;
-    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
-}
-
-/// Parses a whole token as a decimal integer with an optional sign.
-inline NumberError parseInteger(std::string_view token, std::int64_t& value) {
+/// std::from_chars over the whole token, after an optional leading '+' (which it does not take;
+/// a second sign after the '+' must still fail): Syntax unless the token is one number,
+/// OutOfRange beyond T's range.
+template <class T>
+NumberError parseWholeToken(std::string_view token, T& value) {
     if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
     const char* end = token.data() + token.size();
     auto [ptr, ec] = std::from_chars(token.data(), end, value);
@@ -57,6 +30,33 @@ inline NumberError parseInteger(std::string_view token, std::int64_t& value) {
     if (ec == std::errc::result_out_of_range) return NumberError::OutOfRange;
     return NumberError::None;
 }
+
+/// Parses a whole token as a float: decimal or scientific, an optional leading '+'. NaN and
+/// infinity are NotFinite. A value beyond float's range is OutOfRange; one below the smallest
+/// float rounds to a denormal or zero (it is a valid number that float cannot resolve).
+inline NumberError parseFloat(std::string_view token, float& value) {
+    const NumberError e = parseWholeToken(token, value);
+    if (e == NumberError::OutOfRange) {
+        // Either too large for float or too small: double tells which.
+        double wide = 0.0;
+        if (parseWholeToken(token, wide) != NumberError::None || std::abs(wide) > double(std::numeric_limits<float>::max()))
+            return NumberError::OutOfRange;
+        value = static_cast<float>(wide);
+    } else if (e != NumberError::None) {
+        return e;
+    }
+    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
+}
+
+/// As parseFloat, for double.
+inline NumberError parseDouble(std::string_view token, double& value) {
+    const NumberError e = parseWholeToken(token, value);
+    if (e != NumberError::None) return e;
+    return std::isfinite(value) ? NumberError::None : NumberError::NotFinite;
+}
+
+/// Parses a whole token as a decimal integer with an optional sign.
+inline NumberError parseInteger(std::string_view token, std::int64_t& value) { return parseWholeToken(token, value); }
 
 /// "bad number 'abc' in vertex" and the like; `what` names the record.
 inline std::string describe(NumberError error, std::string_view token, std::string_view what) {
@@ -147,27 +147,24 @@ public:
     /// function that makes one, so that a message costs nothing until it is needed.
     template <class What>
     float toFloat(std::string_view token, const What& what) const {
-        float value = 0.0f;
-        if (const NumberError e = parseFloat(token, value); e != NumberError::None)
-            fail(describe(e, token, text(what)));
-        return value;
+        return toNumber<float>(parseFloat, token, what);
     }
     template <class What>
     double toDouble(std::string_view token, const What& what) const {
-        double value = 0.0;
-        if (const NumberError e = parseDouble(token, value); e != NumberError::None)
-            fail(describe(e, token, text(what)));
-        return value;
+        return toNumber<double>(parseDouble, token, what);
     }
     template <class What>
     std::int64_t toInteger(std::string_view token, const What& what) const {
-        std::int64_t value = 0;
-        if (const NumberError e = parseInteger(token, value); e != NumberError::None)
-            fail(describe(e, token, text(what)));
-        return value;
+        return toNumber<std::int64_t>(parseInteger, token, what);
     }
 
 private:
+    template <class T, class What>
+    T toNumber(NumberError (*parse)(std::string_view, T&), std::string_view token, const What& what) const {
+        T value{};
+        if (const NumberError e = parse(token, value); e != NumberError::None) fail(describe(e, token, text(what)));
+        return value;
+    }
     static std::string text(std::string_view what) { return std::string(what); }
     template <class F>
     requires std::invocable<const F&>

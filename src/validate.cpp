@@ -56,9 +56,7 @@ void validate(const MeshView& mesh, const Options& options) {
         const glm::vec3& n = mesh.normals[i];
         if (!isFinite(n))
             fail("supplied normal of vertex " + std::to_string(i) + " is not finite " + describe(n));
-        // Squared length in double: a float normal as short as 1e-30 is still a direction.
-        const double x = n.x, y = n.y, z = n.z;
-        if (x * x + y * y + z * z == 0.0)
+        if (hasZeroLength(n))
             fail("supplied normal of vertex " + std::to_string(i) + " has zero length");
     }
 
