@@ -160,59 +160,57 @@ inline __m128 bsplineBlendSse2(const BSplineFace& r, float midScale, float skewS
 
 // ---- What evaluateNormal calls ------------------------------------------------------------
 
-// Faces without kClampBit were shown at build time to keep their blend well inside the
-// hemisphere, so normalizing is all that is left.
+// Faces not flagged for clamping (kClampBit, kClampFlag) were shown at build time to keep their
+// blend well inside the hemisphere, so normalizing is all that is left.
 #if BSNORMAL_SSE2
-inline glm::vec3 finish(__m128 n, std::uint32_t firstIndex, const FieldStorage& storage, std::uint32_t face) {
-    if (firstIndex & kClampBit) [[unlikely]]
+inline glm::vec3 finish(__m128 n, bool clamped, const FieldStorage& storage, std::uint32_t face) {
+    if (clamped) [[unlikely]]
         return finishClamped(toVec3(n), storage.clampNormal(face));
     return normalizeXyz(n);
 }
 #endif
-inline glm::vec3 finish(const glm::vec3& n, std::uint32_t firstIndex, const FieldStorage& storage,
-                        std::uint32_t face) {
-    if (firstIndex & kClampBit) [[unlikely]]
+inline glm::vec3 finish(const glm::vec3& n, bool clamped, const FieldStorage& storage, std::uint32_t face) {
+    if (clamped) [[unlikely]]
         return finishClamped(n, storage.clampNormal(face));
     return n * (1.0f / std::sqrt(glm::dot(n, n)));
 }
 
 inline glm::vec3 evaluatePhongScalar(const PhongFace& r, const glm::vec4* normals, const FieldStorage& s,
                                      std::uint32_t face, const Weights& w) {
-    return finish(phongBlendScalar(r.normal, normals, w), r.normal[0], s, face);
+    return finish(phongBlendScalar(r.normal, normals, w), (r.normal[0] & kClampBit) != 0, s, face);
 }
 inline glm::vec3 evaluatePNScalar(const PNFace& r, const FieldStorage& s, std::uint32_t face, const Weights& w) {
-    return finish(pnBlendScalar(r, w), r.flags & kClampFlag ? kClampBit : 0u, s, face);
+    return finish(pnBlendScalar(r, w), (r.flags & kClampFlag) != 0, s, face);
 }
 inline glm::vec3 evaluateBSplineScalar(const BSplineFace& r, float midScale, float skewScale, const FieldStorage& s,
                                        std::uint32_t face, const Weights& w) {
-    return finish(bsplineBlendScalar(r, midScale, skewScale, w), r.flags & kClampFlag ? kClampBit : 0u, s, face);
+    return finish(bsplineBlendScalar(r, midScale, skewScale, w), (r.flags & kClampFlag) != 0, s, face);
 }
 
+// With SSE2 (every x86-64), the same with the vector blends; elsewhere the scalar ones.
 inline glm::vec3 evaluatePhong(const PhongFace& r, const glm::vec4* normals, const FieldStorage& s, std::uint32_t face,
                                const Weights& w) {
 #if BSNORMAL_SSE2
-    return finish(phongBlendSse2(r.normal, normals, w), r.normal[0], s, face);
+    return finish(phongBlendSse2(r.normal, normals, w), (r.normal[0] & kClampBit) != 0, s, face);
 #else
-    return finish(phongBlendScalar(r.normal, normals, w), r.normal[0], s, face);
+    return evaluatePhongScalar(r, normals, s, face, w);
 #endif
 }
 
 inline glm::vec3 evaluatePN(const PNFace& r, const FieldStorage& s, std::uint32_t face, const Weights& w) {
-    const std::uint32_t flag = r.flags & kClampFlag ? kClampBit : 0u;
 #if BSNORMAL_SSE2
-    return finish(pnBlendSse2(r, w), flag, s, face);
+    return finish(pnBlendSse2(r, w), (r.flags & kClampFlag) != 0, s, face);
 #else
-    return finish(pnBlendScalar(r, w), flag, s, face);
+    return evaluatePNScalar(r, s, face, w);
 #endif
 }
 
 inline glm::vec3 evaluateBSpline(const BSplineFace& r, float midScale, float skewScale, const FieldStorage& s,
                                  std::uint32_t face, const Weights& w) {
-    const std::uint32_t flag = r.flags & kClampFlag ? kClampBit : 0u;
 #if BSNORMAL_SSE2
-    return finish(bsplineBlendSse2(r, midScale, skewScale, w), flag, s, face);
+    return finish(bsplineBlendSse2(r, midScale, skewScale, w), (r.flags & kClampFlag) != 0, s, face);
 #else
-    return finish(bsplineBlendScalar(r, midScale, skewScale, w), flag, s, face);
+    return evaluateBSplineScalar(r, midScale, skewScale, s, face, w);
 #endif
 }
 

@@ -88,9 +88,13 @@ BSNORMAL_TARGET inline glm::vec3 normalizedAvx2(__m128 n) {
     return finishClamped({x, y, z}, Kernels::storage(f).clampNormal(face));
 }
 
-BSNORMAL_TARGET inline glm::vec3 clampedAvx2(__m128 n, const NormalField& f, std::uint32_t face) noexcept {
-    const glm::vec3 v = toVec3(n);
-    return clampedAvx2(v.x, v.y, v.z, f, face);
+// The blend made a unit normal; faces flagged at build time take the clamping path.
+BSNORMAL_TARGET inline glm::vec3 finishAvx2(__m128 n, bool clamped, const NormalField& f, std::uint32_t face) noexcept {
+    if (clamped) [[unlikely]] {
+        const glm::vec3 v = toVec3(n);
+        return clampedAvx2(v.x, v.y, v.z, f, face);
+    }
+    return normalizedAvx2(n);
 }
 
 // The corner weights (a, b, c, 0) = (1 - u - v, u, v, 0) in one register, from (u, v) without a
@@ -125,9 +129,7 @@ BSNORMAL_TARGET glm::vec3 bsplineKernelAvx2(const NormalField& f, std::uint32_t 
     quadratic = _mm_fmadd_ps(broadcastAvx2<2>(mids), int16x3Avx2(r.mid[2]), quadratic);
     cubic = _mm_fmadd_ps(broadcastAvx2<2>(skews), int8x3Avx2(r.skew[2]), cubic);
     const __m128 n = _mm_add_ps(phong, _mm_add_ps(quadratic, cubic));
-    if (r.flags & kClampFlag) [[unlikely]]
-        return clampedAvx2(n, f, face);
-    return normalizedAvx2(n);
+    return finishAvx2(n, (r.flags & kClampFlag) != 0, f, face);
 }
 
 BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
@@ -143,9 +145,7 @@ BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const NormalField& f, std::uint32_t face,
     n = _mm_fmadd_ps(_mm_set1_ps(m * a * b), int16x3Avx2(r.mid[0]), n);
     n = _mm_fmadd_ps(_mm_set1_ps(m * b * c), int16x3Avx2(r.mid[1]), n);
     n = _mm_fmadd_ps(_mm_set1_ps(m * c * a), int16x3Avx2(r.mid[2]), n);
-    if (r.flags & kClampFlag) [[unlikely]]
-        return clampedAvx2(n, f, face);
-    return normalizedAvx2(n);
+    return finishAvx2(n, (r.flags & kClampFlag) != 0, f, face);
 }
 
 BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const NormalField& f, std::uint32_t face, glm::vec2 uv) noexcept {
@@ -156,9 +156,7 @@ BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const NormalField& f, std::uint32_t fa
     __m128 n = _mm_mul_ps(_mm_set1_ps(a), _mm_loadu_ps(&normals[r.normal[0] & kIndexMask].x));
     n = _mm_fmadd_ps(_mm_set1_ps(b), _mm_loadu_ps(&normals[r.normal[1]].x), n);
     n = _mm_fmadd_ps(_mm_set1_ps(c), _mm_loadu_ps(&normals[r.normal[2]].x), n);
-    if (r.normal[0] & kClampBit) [[unlikely]]
-        return clampedAvx2(n, f, face);
-    return normalizedAvx2(n);
+    return finishAvx2(n, (r.normal[0] & kClampBit) != 0, f, face);
 }
 
 // How far ahead evaluateMany prefetches the records of scattered hits.
