@@ -1,12 +1,12 @@
 #include "benchmark_meshes.hpp"
 
+#include "metrics.hpp"
 #include "surfaces.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
-#include <random>
 
 namespace bsnormal::bench {
 
@@ -22,18 +22,14 @@ const Mesh& torusWithFaces(std::size_t faces) {
     return *slot;
 }
 
-std::vector<Hit> randomHits(std::size_t faceCount, std::size_t count) {
-    std::mt19937_64 rng(12345);
-    std::uniform_int_distribution<std::uint32_t> face(0, static_cast<std::uint32_t>(faceCount - 1));
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    std::vector<Hit> hits(count);
-    for (Hit& h : hits) {
-        float u = unit(rng), v = unit(rng);
-        if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-        h = {face(rng), {u, v}};
-    }
-    return hits;
+const NormalField& fieldFor(Method method, std::size_t faces) {
+    static std::map<std::pair<Method, std::size_t>, std::unique_ptr<NormalField>> cache;
+    auto& slot = cache[{method, faces}];
+    if (!slot) slot = std::make_unique<NormalField>(NormalField::build(torusWithFaces(faces).view(), {method}));
+    return *slot;
 }
+
+std::vector<Hit> randomHits(std::size_t faceCount, std::size_t count) { return suite::uniformFaceHits(faceCount, count, 12345); }
 
 std::vector<Hit> coherentHits(std::size_t faceCount, std::size_t count) {
     std::vector<Hit> hits = randomHits(faceCount, count);

@@ -1,5 +1,5 @@
 #pragma once
-// Meshes and hit lists shared by the benchmarks, built once per size and cached.
+// Meshes, fields and hit lists shared by the benchmarks, built once per size and cached.
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -12,6 +12,9 @@ namespace bsnormal::bench {
 
 /// A torus with about `faces` triangles (an s x s/2 grid: R = 1, r = 0.35), cached.
 const Mesh& torusWithFaces(std::size_t faces);
+
+/// The field of torusWithFaces(faces) for `method`, built once: the evaluation benchmarks share it.
+const NormalField& fieldFor(Method method, std::size_t faces);
 
 /// `count` hits uniformly spread over the faces (random order), seeded.
 std::vector<Hit> randomHits(std::size_t faceCount, std::size_t count);

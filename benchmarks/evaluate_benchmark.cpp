@@ -37,8 +37,7 @@ void report(benchmark::State& state, std::size_t perIteration) {
 void BM_Evaluate(benchmark::State& state) {
     const auto method = static_cast<Method>(state.range(0));
     const auto order = static_cast<Order>(state.range(1));
-    const Mesh& mesh = torusWithFaces(std::size_t(state.range(2)));
-    const NormalField field = NormalField::build(mesh.view(), {method});
+    const NormalField& field = fieldFor(method, std::size_t(state.range(2)));
     const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
     for (auto _ : state) {
         glm::vec3 sum(0.0f);
@@ -54,8 +53,7 @@ void BM_Evaluate(benchmark::State& state) {
 void BM_EvaluateBatch(benchmark::State& state) {
     const auto method = static_cast<Method>(state.range(0));
     const auto order = static_cast<Order>(state.range(1));
-    const Mesh& mesh = torusWithFaces(std::size_t(state.range(2)));
-    const NormalField field = NormalField::build(mesh.view(), {method});
+    const NormalField& field = fieldFor(method, std::size_t(state.range(2)));
     const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
     std::vector<glm::vec3> normals(hits.size());
     for (auto _ : state) {

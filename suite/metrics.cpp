@@ -77,6 +77,19 @@ Field fieldOf(const Evaluator& evaluate) {
 
 }  // namespace
 
+std::vector<bsnormal::Hit> uniformFaceHits(std::size_t faceCount, std::size_t count, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<std::uint32_t> face(0, static_cast<std::uint32_t>(faceCount - 1));
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<bsnormal::Hit> hits(count);
+    for (bsnormal::Hit& h : hits) {
+        float u = unit(rng), v = unit(rng);
+        if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;  // folded into the triangle: still uniform
+        h = {face(rng), {u, v}};
+    }
+    return hits;
+}
+
 std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
                             std::uint64_t seed) {
     std::vector<std::uint32_t> all;

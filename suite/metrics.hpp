@@ -4,6 +4,8 @@
 
 #include "surfaces.hpp"
 
+#include <bsnormal/normal_field.hpp>
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -27,6 +29,11 @@ using Evaluator = std::function<glm::vec3(std::uint32_t face, glm::vec2 barycent
 /// `count` hits uniformly distributed by area over `faces` (all faces when empty), from `seed`.
 std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
                             std::uint64_t seed);
+
+/// `count` hits for NormalField::evaluateNormals: faces uniform over 0..faceCount-1 (not by
+/// area), barycentrics uniform over the triangle, in random order, from `seed`. For timings and
+/// for checks that need only valid hits.
+std::vector<bsnormal::Hit> uniformFaceHits(std::size_t faceCount, std::size_t count, std::uint64_t seed);
 
 struct ErrorStats {
     double mean = 0.0, p95 = 0.0, max = 0.0;  // degrees

@@ -2,13 +2,13 @@
 // thread gets alone. Run under ThreadSanitizer by scripts/check-robustness.sh, which also sees
 // any data race that happens to give the right numbers.
 
+#include "metrics.hpp"
 #include "surfaces.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstring>
-#include <random>
 #include <thread>
 #include <vector>
 
@@ -18,19 +18,6 @@ namespace {
 
 constexpr int kThreads = 4;
 
-std::vector<Hit> randomHits(std::uint32_t faces, std::size_t count) {
-    std::mt19937 random(11);
-    std::uniform_int_distribution<std::uint32_t> face(0, faces - 1);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    std::vector<Hit> hits;
-    for (std::size_t i = 0; i < count; ++i) {
-        float u = unit(random), v = unit(random);
-        if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-        hits.push_back({face(random), {u, v}});
-    }
-    return hits;
-}
-
 bool sameBits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
@@ -39,7 +26,7 @@ TEST_CASE("Concurrency: evaluateNormal and evaluateNormals on one field from 4 t
     const suite::Surface surface = suite::irregularTorus(48, 12, 5);
     for (const Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN}) {
         const auto field = NormalField::build(surface.mesh.viewWithoutNormals(), {method});
-        const std::vector<Hit> hits = randomHits(std::uint32_t(field.faceCount()), 20000);
+        const std::vector<Hit> hits = suite::uniformFaceHits(field.faceCount(), 20000, 11);
         std::vector<glm::vec3> expected(hits.size());
         for (std::size_t i = 0; i < hits.size(); ++i) expected[i] = field.evaluateNormal(hits[i].face, hits[i].barycentric);
 

@@ -9,7 +9,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <random>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -176,19 +175,14 @@ TEST_CASE("Hard cases: 1e5 seeded random hits per mesh are finite and unit", "[h
     std::vector<suite::Surface> surfaces = {suite::uvSphere(32, 16), suite::icosphere(1), suite::torus(48, 12),
                                             suite::planarLattice(6), suite::cube(2),      suite::cone(32),
                                             suite::ellipsoid(32, 16), suite::cylinder(24, 8)};
-    std::mt19937 rng(20261213);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uint64_t seed = 20261213;
     for (const auto& surface : surfaces)
         for (Method method : kMethods) {
             INFO(surface.name << ", method " << int(method));
             const auto field = NormalField::build(surface.mesh.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
-            std::uniform_int_distribution<std::uint32_t> face(0, static_cast<std::uint32_t>(field.faceCount() - 1));
             std::size_t bad = 0;
-            for (int i = 0; i < 100000; ++i) {
-                float u = unit(rng), v = unit(rng);
-                if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-                if (!test::isUnit(field.evaluateNormal(face(rng), {u, v}))) ++bad;
-            }
+            for (const Hit& h : suite::uniformFaceHits(field.faceCount(), 100000, seed++))
+                if (!test::isUnit(field.evaluateNormal(h.face, h.barycentric))) ++bad;
             CHECK(bad == 0);
         }
 }

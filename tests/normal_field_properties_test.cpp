@@ -10,7 +10,6 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <random>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -170,20 +169,14 @@ TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex 
 TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit, in any order", "[batch]") {
     suite::Surface sphere = suite::uvSphere(16, 8);
     std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);  // a clamped face
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uint64_t seed = 11;
     for (const Mesh& mesh : {sphere.mesh, suite::torus(48, 12).mesh})
         for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN})
             for (bool supplied : {true, false}) {
                 INFO("method " << int(method) << (supplied ? ", supplied" : ""));
                 const auto field = NormalField::build(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
-                std::uniform_int_distribution<std::uint32_t> face(0, std::uint32_t(field.faceCount() - 1));
-                std::vector<Hit> hits(1003);  // 8 k + 3: the batch kernels run groups of eight, a pair and one
-                for (Hit& h : hits) {
-                    float u = unit(rng), v = unit(rng);
-                    if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
-                    h = {face(rng), {u, v}};
-                }
+                // An odd count: the batch kernels work on pairs and have a tail.
+                std::vector<Hit> hits = suite::uniformFaceHits(field.faceCount(), 1003, seed++);
                 for (bool sorted : {false, true}) {
                     if (sorted) std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.face < b.face; });
                     std::vector<glm::vec3> normals(hits.size());
