@@ -3,19 +3,17 @@
 #include "scene.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <string_view>
 
 namespace bsn_render {
 namespace {
 
 int parseInt(std::string_view flag, std::string_view text, int low, int high) {
-    int value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || value < low || value > high)
+    const std::optional<int> value = parseWholeNumber(text, low, high);
+    if (!value)
         throw UsageError(std::string(flag) + ": expected a whole number in " + std::to_string(low) + ".." +
                          std::to_string(high) + ", got '" + std::string(text) + "'");
-    return value;
+    return *value;
 }
 
 std::vector<ShadingMethod> parseMethodList(std::string_view flag, std::string_view text) {
@@ -64,22 +62,22 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
         } else if (flag == "--up") {
             meshOnly.push_back(flag);
             const std::string_view v = value();
-            if (v == "y") cli.up = UpAxis::Y;
-            else if (v == "z") cli.up = UpAxis::Z;
-            else throw UsageError("--up: expected y or z, got '" + std::string(v) + "'");
+            const std::optional<UpAxis> up = parseUpAxis(v);
+            if (!up) throw UsageError("--up: expected y or z, got '" + std::string(v) + "'");
+            cli.up = *up;
         } else if (flag == "--normals") {
             meshOnly.push_back(flag);
             const std::string_view v = value();
-            if (v == "file") cli.fileNormals = true;
-            else if (v == "computed") cli.fileNormals = false;
-            else throw UsageError("--normals: expected computed or file, got '" + std::string(v) + "'");
+            const std::optional<bool> fileNormals = parseNormalsSource(v);
+            if (!fileNormals) throw UsageError("--normals: expected computed or file, got '" + std::string(v) + "'");
+            cli.fileNormals = *fileNormals;
         } else if (flag == "--crease") {
             stageOnly.push_back(flag);
             cli.creaseDegrees = float(parseInt(flag, value(), 0, 180));
         } else if (flag == "--model") {
             setSource(flag, CommandLine::Source::Model);
             cli.model = value();
-            if (std::find(std::begin(kGenerators), std::end(kGenerators), cli.model) == std::end(kGenerators))
+            if (!isGenerator(cli.model))
                 throw UsageError("--model: unknown model '" + cli.model + "' (expected ball, torus, cone, icosphere or plane)");
         } else if (flag == "--method" || flag == "--compare") {
             if (methodGiven) throw UsageError(std::string(flag) + ": give only one of --method and --compare");

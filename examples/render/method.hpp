@@ -4,6 +4,7 @@
 
 #include <bsnormal/normal_field.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -22,6 +23,9 @@ struct ShadingMethod {
 
 /// Largest K of "subdiv:K": each round multiplies the triangle count by 4.
 inline constexpr int kMaxSubdivisions = 5;
+
+/// The whole of `text` as a decimal integer in [low, high]; nothing if it is not one.
+std::optional<int> parseWholeNumber(std::string_view text, int low, int high);
 
 /// Parses "flat|phong|bspline|pn|subdiv:K" (K in 1..kMaxSubdivisions). Throws
 /// std::invalid_argument with a message that lists the accepted spellings.

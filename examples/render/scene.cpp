@@ -154,7 +154,7 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
         object.mesh.kind = MeshSource::Kind::File;
         object.mesh.name = std::string(s.word("the mesh file's path"));
         object.mesh.path = baseDir / object.mesh.name;  // an absolute name replaces baseDir
-    } else if (std::find(std::begin(kGenerators), std::end(kGenerators), source) != std::end(kGenerators)) {
+    } else if (isGenerator(source)) {
         object.mesh.name = source;
     } else {
         s.fail("unknown mesh '" + source + "' (expected ball, torus, cone, icosphere, plane or 'file PATH')");
@@ -184,15 +184,17 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
         } else if (key == "normals") {
             s.once(key);
             const std::string which(s.word("computed or file"));
-            if (which != "computed" && which != "file") s.fail("normals: expected computed or file, got '" + which + "'");
+            const std::optional<bool> fileNormals = parseNormalsSource(which);
+            if (!fileNormals) s.fail("normals: expected computed or file, got '" + which + "'");
             if (object.mesh.kind != MeshSource::Kind::File) s.fail("normals: only a mesh file has normals of its own");
-            object.mesh.fileNormals = which == "file";
+            object.mesh.fileNormals = *fileNormals;
         } else if (key == "up") {
             s.once(key);
             const std::string axis(s.word("the mesh's up axis (y or z)"));
-            if (axis != "y" && axis != "z") s.fail("up: expected y or z, got '" + axis + "'");
+            const std::optional<UpAxis> up = parseUpAxis(axis);
+            if (!up) s.fail("up: expected y or z, got '" + axis + "'");
             if (transformed || object.fit) s.fail("'up' must come before fit, scale, rotate and translate (it is applied first)");
-            object.up = axis == "y" ? UpAxis::Y : UpAxis::Z;
+            object.up = *up;
         } else if (key == "fit") {
             s.once(key);
             if (transformed) s.fail("'fit' must come before scale, rotate and translate (it is applied first)");
@@ -222,6 +224,18 @@ SceneObject parseObject(Statement& s, const Scene& scene, const std::filesystem:
 }
 
 }  // namespace
+
+std::optional<UpAxis> parseUpAxis(std::string_view text) {
+    if (text == "y") return UpAxis::Y;
+    if (text == "z") return UpAxis::Z;
+    return std::nullopt;
+}
+
+std::optional<bool> parseNormalsSource(std::string_view text) {
+    if (text == "file") return true;
+    if (text == "computed") return false;
+    return std::nullopt;
+}
 
 std::string describe(const SceneObject& object) {
     return (object.line > 0 ? "object on line " + std::to_string(object.line) : std::string("object")) + " (" +

@@ -7,6 +7,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -57,10 +58,19 @@ struct MeshSource {
 /// their front towards +z.
 enum class UpAxis { Z, Y };
 
+/// "y" or "z" (the scene key `up`, the flag `--up`); nothing for anything else.
+std::optional<UpAxis> parseUpAxis(std::string_view text);
+/// "file" (true: the file's own normals) or "computed" (false), as the key `normals` and the flag
+/// `--normals` spell it; nothing for anything else.
+std::optional<bool> parseNormalsSource(std::string_view text);
+
 /// The built-in generators: the seed paper's Ball (UV sphere 32x16), Torus (48x12), Cone (32
 /// segments), Icosphere (80 triangles) from the project's suite, and `plane`, a 2x2 square in z = 0
 /// of two triangles (a floor).
 inline constexpr std::string_view kGenerators[] = {"ball", "torus", "cone", "icosphere", "plane"};
+inline bool isGenerator(std::string_view name) {
+    return std::find(std::begin(kGenerators), std::end(kGenerators), name) != std::end(kGenerators);
+}
 
 struct SceneObject {
     MeshSource mesh;
