@@ -80,14 +80,33 @@ double medianNanoseconds(int rounds, F&& run) {
 }
 
 // Evaluation time per hit: all hits of the case, in sampling order (scattered over the faces).
-double evaluationNanoseconds(const NormalField& field, std::span<const suite::Hit> hits, int rounds) {
-    std::vector<Hit> batch;
-    batch.reserve(hits.size());
-    for (const suite::Hit& h : hits) batch.push_back({h.face, h.barycentric});
+// What the metrics need of one mesh whatever the method: its smooth edges, the hits on it (also
+// as evaluateNormal takes them, for timing), the truth at the hits and the truth's own kink.
+struct Sampled {
+    std::vector<suite::EdgeSides> edges;
+    std::vector<suite::Hit> hits;
+    std::vector<Hit> plainHits;
+    std::vector<glm::dvec3> truths;
+    double truthKink = 0.0;
+};
+
+Sampled sample(const Mesh& mesh, std::span<const std::uint32_t> smoothFaces, float crease, std::size_t hitCount,
+               std::uint64_t seed, const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
+    Sampled s;
+    s.edges = suite::smoothEdges(mesh, smoothFaces, crease);
+    s.hits = suite::sampleHits(mesh, smoothFaces, hitCount, seed);
+    s.plainHits.reserve(s.hits.size());
+    for (const suite::Hit& h : s.hits) s.plainHits.push_back({h.face, h.barycentric});
+    s.truths = suite::truthAt(s.hits, truth);
+    s.truthKink = suite::crossEdgeKink(mesh, s.edges, truth);
+    return s;
+}
+
+double evaluationNanoseconds(const NormalField& field, std::span<const Hit> hits, int rounds) {
     volatile float sink = 0.0f;
     const double total = medianNanoseconds(rounds, [&] {
         glm::vec3 sum(0.0f);
-        for (const Hit& h : batch) sum += field.evaluateNormal(h.face, h.barycentric);
+        for (const Hit& h : hits) sum += field.evaluateNormal(h.face, h.barycentric);
         sink = sink + sum.x;
     });
     return total / double(hits.size());
@@ -114,17 +133,16 @@ void writeRow(std::FILE* out, const Row& r) {
     std::fflush(out);
 }
 
-// Everything measured on one mesh with one evaluator.
-void measure(Row& row, const Mesh& mesh, std::span<const std::uint32_t> smoothFaces, float crease,
-             std::span<const suite::Hit> hits, std::span<const glm::dvec3> truths, const suite::Evaluator& evaluate,
-             const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
-    const auto edges = suite::smoothEdges(mesh, smoothFaces, crease);
-    row.error = suite::angularError(hits, evaluate, truths);
-    row.c0 = suite::continuityJump(mesh, edges, evaluate);
-    row.spread = suite::vertexSpread(mesh, edges, evaluate);
-    row.kink = suite::crossEdgeKink(mesh, edges, evaluate);
-    row.truthKink = suite::crossEdgeKink(mesh, edges, truth);
-    row.hits = hits.size();
+// Everything measured on one sampled mesh with one field.
+void measure(Row& row, const Mesh& mesh, const Sampled& sampled, const NormalField& field, int rounds) {
+    const suite::Evaluator evaluate = [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); };
+    row.error = suite::angularError(sampled.hits, evaluate, sampled.truths);
+    row.c0 = suite::continuityJump(mesh, sampled.edges, evaluate);
+    row.spread = suite::vertexSpread(mesh, sampled.edges, evaluate);
+    row.kink = suite::crossEdgeKink(mesh, sampled.edges, evaluate);
+    row.truthKink = sampled.truthKink;
+    row.hits = sampled.hits.size();
+    row.nsPerEval = evaluationNanoseconds(field, sampled.plainHits, rounds);
 }
 
 }  // namespace
@@ -162,8 +180,11 @@ int main(int argc, char** argv) {
         for (int level = 0; level < 2; ++level) {
             const suite::Surface surface = family.at(level);
             std::fprintf(stderr, "bsn-report: %s (%zu faces)\n", surface.name.c_str(), surface.mesh.triangles.size());
-            const std::vector<suite::Hit> hits = suite::sampleHits(surface.mesh, surface.smoothFaces, hitCount, 1 + level);
-            const std::vector<glm::dvec3> truths = suite::truthAt(hits, surface.trueNormal);
+            const Sampled sampled = sample(surface.mesh, surface.smoothFaces, surface.creaseAngleDegrees, hitCount,
+                                           1 + level, surface.trueNormal);
+            // Loop subdivision x K of this surface (none for creased ones, see below), sampled once
+            // for all regimes: subdivision does not depend on the vertex weighting.
+            std::vector<Sampled> fineSampled(3);
             Row base;
             base.family = family.name;
             base.surface = surface.name;
@@ -183,9 +204,7 @@ int main(int argc, char** argv) {
                     Row row = base;
                     row.regime = method == Method::Flat ? "any" : regime.name;
                     row.method = methodName(method);
-                    measure(row, surface.mesh, surface.smoothFaces, surface.creaseAngleDegrees, hits, truths,
-                            [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }, surface.trueNormal);
-                    row.nsPerEval = evaluationNanoseconds(field, hits, rounds);
+                    measure(row, surface.mesh, sampled, field, rounds);
                     row.buildNsPerFace = build / faces;
                     row.bytesPerFace = double(field.memoryBytes()) / faces;
                     writeRow(out, row);
@@ -201,14 +220,13 @@ int main(int argc, char** argv) {
                         fine = suite::loopSubdivide(surface.mesh, k);
                         field = NormalField::build(fine.mesh.view(), {Method::Phong, regime.weighting, surface.creaseAngleDegrees});
                     });
-                    const std::vector<suite::Hit> fineHits = suite::sampleHits(fine.mesh, {}, hitCount, 100 + k);
-                    const std::vector<glm::dvec3> fineTruths = suite::truthAt(fineHits, surface.trueNormal);
+                    Sampled& fineSample = fineSampled[k];
+                    if (fineSample.hits.empty())
+                        fineSample = sample(fine.mesh, {}, surface.creaseAngleDegrees, hitCount, 100 + k, surface.trueNormal);
                     Row row = base;
                     row.regime = regime.name;
                     row.method = "loop" + std::to_string(k);
-                    measure(row, fine.mesh, {}, surface.creaseAngleDegrees, fineHits, fineTruths,
-                            [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }, surface.trueNormal);
-                    row.nsPerEval = evaluationNanoseconds(field, fineHits, rounds);
+                    measure(row, fine.mesh, fineSample, field, rounds);
                     row.buildNsPerFace = build / faces;
                     // What the renderer holds beyond the coarse mesh: the finer mesh and its field.
                     row.bytesPerFace = double(field.memoryBytes() + fine.mesh.positions.size() * sizeof(glm::vec3) +
