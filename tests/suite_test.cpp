@@ -56,5 +56,37 @@ TEST_CASE("Suite: area-uniform hits lie on their faces", "[suite]") {
         CHECK(h.barycentric.x >= 0.0f);
         CHECK(h.barycentric.y >= 0.0f);
         CHECK(h.barycentric.x + h.barycentric.y <= 1.0f);
+        // The point is the one the barycentric coordinates name.
+        const glm::uvec3 t = torus.mesh.triangles[h.face];
+        const glm::dvec3 blend = (1.0 - h.barycentric.x - h.barycentric.y) * glm::dvec3(torus.mesh.positions[t[0]]) +
+                                 double(h.barycentric.x) * glm::dvec3(torus.mesh.positions[t[1]]) +
+                                 double(h.barycentric.y) * glm::dvec3(torus.mesh.positions[t[2]]);
+        CHECK(glm::length(h.point - blend) <= 1e-6);
     }
+}
+
+TEST_CASE("Suite: area-uniform hits fall on faces in proportion to their area", "[suite]") {
+    // Two triangles of areas 0.5 and 4.5: nine hits in ten on the second (binomial sd 0.001).
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {3, 0, 1}, {0, 3, 1}};
+    mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+    std::size_t onLarge = 0;
+    const auto hits = suite::sampleHits(mesh, {}, 100000, 7);
+    for (const suite::Hit& h : hits) onLarge += h.face == 1;
+    CHECK(double(onLarge) / double(hits.size()) == Approx(0.9).margin(0.005));
+}
+
+TEST_CASE("Suite: uniform face hits are valid and spread over every face", "[suite]") {
+    std::vector<std::size_t> perFace(10, 0);
+    const auto hits = suite::uniformFaceHits(perFace.size(), 20000, 3);
+    REQUIRE(hits.size() == 20000);
+    for (const Hit& h : hits) {
+        REQUIRE(h.face < perFace.size());
+        ++perFace[h.face];
+        CHECK(h.barycentric.x >= 0.0f);
+        CHECK(h.barycentric.y >= 0.0f);
+        CHECK(h.barycentric.x + h.barycentric.y <= 1.0f);
+    }
+    for (std::size_t n : perFace) CHECK(double(n) == Approx(2000.0).margin(200.0));  // sd about 42
+    CHECK(suite::uniformFaceHits(10, 100, 3)[42].face == hits[42].face);            // seeded
 }
