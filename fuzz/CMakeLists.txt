@@ -14,7 +14,8 @@ target_compile_options(bsnormal PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
 
 foreach(target fuzz_load_mesh fuzz_build_field)
     add_executable(${target} ${target}.cpp)
-    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    # src/ for the readers' internals, tests/ for the tests' own checks (test_support.hpp).
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${sanitizers})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer ${sanitizers})
     target_link_libraries(${target} PRIVATE bsnormal::bsnormal)

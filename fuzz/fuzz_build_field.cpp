@@ -7,6 +7,8 @@
 // [crease as a float, if flagged] then the coordinates, the indices, the normals (if flagged), then hits of 4 bytes each
 // (face, u, v, nudge). Missing bytes read as 0.
 
+#include "test_support.hpp"
+
 #include <bsnormal/bsnormal.hpp>
 
 #include <glm/geometric.hpp>
@@ -51,11 +53,6 @@ enum Flags : std::uint8_t {
     std::fprintf(stderr, "fuzz_build_field: %s: face %u at (%g, %g): (%g, %g, %g)\n", what, face, double(at.x),
                  double(at.y), double(n.x), double(n.y), double(n.z));
     std::abort();
-}
-
-bool isUnit(const glm::vec3& n) {
-    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) &&
-           std::abs(glm::length(glm::dvec3(n)) - 1.0) <= 1e-5;
 }
 
 float coordinate(Bytes& in, std::uint8_t flags, int exponent) {
@@ -119,13 +116,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < hits.size(); ++i) {
         const Hit& h = hits[i];
         const glm::vec3 n = field.evaluateNormal(h.face, h.barycentric);
-        if (!isUnit(n)) broken("evaluateNormal is not a finite unit vector", h.face, h.barycentric, n);
+        if (!test::isUnit(n)) broken("evaluateNormal is not a finite unit vector", h.face, h.barycentric, n);
         if (std::memcmp(&n, &batch[i], sizeof n) != 0)
             broken("evaluateNormals differs from evaluateNormal", h.face, h.barycentric, batch[i]);
     }
     for (std::uint32_t f = 0; f < triangleCount; ++f)
         for (int k = 0; k < 3; ++k)
-            if (const glm::vec3 n = field.vertexNormal(f, k); !isUnit(n))
+            if (const glm::vec3 n = field.vertexNormal(f, k); !test::isUnit(n))
                 broken("vertexNormal is not a finite unit vector", f, {}, n);
     return 0;
 }

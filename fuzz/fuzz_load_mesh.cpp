@@ -3,6 +3,7 @@
 // must be a consistent mesh that NormalField::build accepts and that evaluates to unit normals.
 
 #include "mesh_readers.hpp"
+#include "test_support.hpp"
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -49,7 +50,7 @@ void checkLoaded(const Mesh& mesh) {
     const std::uint32_t step = std::uint32_t(field.faceCount() / 16) + 1;  // at most 16 faces
     for (std::uint32_t f = 0; f < field.faceCount(); f += step) {
         const glm::vec3 n = field.evaluateNormal(f, {1.0f / 3.0f, 1.0f / 3.0f});
-        if (!finite(n) || std::abs(glm::length(glm::dvec3(n)) - 1.0) > 1e-5) broken("a normal is not unit");
+        if (!test::isUnit(n)) broken("a normal is not unit");
     }
 }
 

@@ -113,8 +113,9 @@ TEST_CASE("Real meshes: dolphins (back-to-back duplicates, non-manifold) builds 
     const Mesh mesh = loadMesh(test::meshDir() / "dolphins.obj");
     CHECK(mesh.positions.size() == 855);
     CHECK(mesh.triangles.size() == 1692);
-    CHECK(test::countEdges(mesh).nonManifold == 3);
-    CHECK(test::countEdges(mesh).boundary == 18);
+    const auto edges = test::countEdges(mesh);
+    CHECK(edges.nonManifold == 3);
+    CHECK(edges.boundary == 18);
     checkEveryMethod(mesh);
 }
 
@@ -126,8 +127,9 @@ TEST_CASE("Real meshes: beetle (non-manifold edges, slivers, vn) builds with eve
     // there: nothing was repaired or lost.
     const Mesh merged = mergedByPosition(mesh);
     CHECK(merged.positions.size() == 1148);
-    CHECK(test::countEdges(merged).nonManifold == 47);
-    CHECK(test::countEdges(merged).boundary == 296);
+    const auto edges = test::countEdges(merged);
+    CHECK(edges.nonManifold == 47);
+    CHECK(edges.boundary == 296);
     checkEveryMethod(mesh);
 }
 
