@@ -117,6 +117,16 @@ def ratio_cell(value, flat):
     return f"{value / flat:.3f}x"
 
 
+def ratio_cells(per_method):
+    """Every method but Flat relative to Flat, as table cells."""
+    return [ratio_cell(per_method[m], per_method["flat"]) for m in METHODS[1:]]
+
+
+def bspline_ratio(per_method):
+    """B-spline relative to Flat: what the targets are about."""
+    return per_method["bspline"] / per_method["flat"]
+
+
 def medians(samples):
     return {g: {m: statistics.median(v) for m, v in per.items()} for g, per in samples.items()}
 
@@ -170,10 +180,8 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("| Model | Triangles | Flat (s) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " | Paper's B-spline | B-spline target |")
     add("|---|---:|---:|" + "---:|" * (len(METHODS) - 1) + "---:|---|")
     for title, g, _, faces, paper_time, _ in MODELS:
-        flat = median[g]["flat"]
-        cells = [ratio_cell(median[g][m], flat) for m in METHODS[1:]]
-        ok = median[g]["bspline"] / flat <= TIME_TARGET
-        add(f"| {title} | {triangles[(g, 'flat')]} ({faces}) | {flat:.3f} | " + " | ".join(cells) +
+        ok = bspline_ratio(median[g]) <= TIME_TARGET
+        add(f"| {title} | {triangles[(g, 'flat')]} ({faces}) | {median[g]['flat']:.3f} | " + " | ".join(ratio_cells(median[g])) +
             f" | {paper_time:.2f}x | {'met' if ok else 'MISSED'} |")
     add("")
     add("A ratio that differs from 1 by less than the spread of the times below is noise of the shared machine,"
@@ -191,8 +199,7 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("| Model | Flat (CPU s) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " |")
     add("|---|---:|" + "---:|" * (len(METHODS) - 1))
     for title, g, *_ in MODELS:
-        flat = cpu_median[g]["flat"]
-        add(f"| {title} | {flat:.3f} | " + " | ".join(ratio_cell(cpu_median[g][m], flat) for m in METHODS[1:]) + " |")
+        add(f"| {title} | {cpu_median[g]['flat']:.3f} | " + " | ".join(ratio_cells(cpu_median[g])) + " |")
     add("")
     add("Rays traced (camera, shadow and reflection rays) relative to Flat: the work besides the normals that"
         " a method changes, as its normals decide which lights face a hit and where reflections go.")
@@ -200,8 +207,8 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("| Model | Flat (rays) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " |")
     add("|---|---:|" + "---:|" * (len(METHODS) - 1))
     for title, g, *_ in MODELS:
-        flat = rays[(g, "flat")]
-        add(f"| {title} | {flat} | " + " | ".join(ratio_cell(rays[(g, m)], flat) for m in METHODS[1:]) + " |")
+        per_method = {m: rays[(g, m)] for m in METHODS}
+        add(f"| {title} | {per_method['flat']} | " + " | ".join(ratio_cells(per_method)) + " |")
     add("")
     add("## Table 2: peak memory relative to Flat")
     add("")
@@ -210,10 +217,8 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add("| Model | Flat (MiB) | " + " | ".join(TITLES[m] for m in METHODS[1:]) + " | Paper's B-spline | B-spline target |")
     add("|---|---:|" + "---:|" * (len(METHODS) - 1) + "---:|---|")
     for title, g, _, _, _, paper_memory in MODELS:
-        flat = peak[g]["flat"]
-        cells = [ratio_cell(peak[g][m], flat) for m in METHODS[1:]]
-        ok = peak[g]["bspline"] / flat <= MEMORY_TARGET
-        add(f"| {title} | {flat:.1f} | " + " | ".join(cells) + f" | {paper_memory * 100:.2f}% |"
+        ok = bspline_ratio(peak[g]) <= MEMORY_TARGET
+        add(f"| {title} | {peak[g]['flat']:.1f} | " + " | ".join(ratio_cells(peak[g])) + f" | {paper_memory * 100:.2f}% |"
             f" {'met' if ok else 'MISSED'} |")
     add("")
     add("## Table 3: B-spline beside Loop subdivision x2 (then Phong)")
@@ -271,8 +276,7 @@ def main():
 
     print(f"wrote {path}")
     for title, g, *_ in MODELS:
-        t = median[g]["bspline"] / median[g]["flat"]
-        m = peak[g]["bspline"] / peak[g]["flat"]
+        t, m = bspline_ratio(median[g]), bspline_ratio(peak[g])
         print(f"{title:10} bspline/flat time {t:.3f}x ({'met' if t <= TIME_TARGET else 'MISSED'} <= {TIME_TARGET}),"
               f" memory {m:.3f}x ({'met' if m <= MEMORY_TARGET else 'MISSED'} <= {MEMORY_TARGET})")
 
