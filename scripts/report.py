@@ -136,38 +136,35 @@ def main():
                ("UV sphere", 1.0, False), ("icosphere", 1.0, False), ("cylinder", 1.0, False)]
     all_met = True
     misses = []
+
+    def target(label, measured, met, miss):
+        """One row of the targets table; a missed target also goes to the misses, as `miss` says."""
+        nonlocal all_met
+        all_met &= met
+        if not met:
+            misses.append(miss)
+        w(f"| {label} | {measured} | {'yes' if met else '**no**'} |")
+
     for family, limit, kink in targets:
         b, p = pick(rows, family, 0, DEFAULT, "bspline"), pick(rows, family, 0, DEFAULT, "phong")
         if b is None or p is None:
             continue
         value, text = ratio(b["mean_deg"], p["mean_deg"])
-        met = value is not None and value <= limit
-        all_met &= met
         label = f"mean error <= {limit:.2f}x Phong's, {family}"
-        if not met:
-            misses.append(f"{label}: {text}")
-        w(f"| {label} | {text} ({fmt(b['mean_deg'])}° vs {fmt(p['mean_deg'])}°) "
-          f"| {'yes' if met else '**no**'} |")
+        target(label, f"{text} ({fmt(b['mean_deg'])}° vs {fmt(p['mean_deg'])}°)",
+               value is not None and value <= limit, f"{label}: {text}")
         if kink:
             value, text = b["kink"] / p["kink"], f"{b['kink'] / p['kink']:.2f}x"
-            met = value <= 0.5
-            all_met &= met
-            if not met:
-                misses.append(f"kink <= 0.50x Phong's, {family}: {text}")
-            w(f"| kink <= 0.50x Phong's, {family} | {text} ({fmt(b['kink'])} vs {fmt(p['kink'])}) "
-              f"| {'yes' if met else '**no**'} |")
+            label = f"kink <= 0.50x Phong's, {family}"
+            target(label, f"{text} ({fmt(b['kink'])} vs {fmt(p['kink'])})", value <= 0.5, f"{label}: {text}")
 
     def speed_row(label, ours, theirs, limit):
-        nonlocal all_met
         a, b = bench(medians, ours), bench(medians, theirs)
         if a is None or b is None:
             w(f"| {label} | not measured | - |")
             return
-        met = a / b <= limit
-        all_met &= met
-        if not met:
-            misses.append(f"{label} <= {limit:.1f}x: {a / b:.2f}x, over by {100 * (a / b / limit - 1):.0f}%")
-        w(f"| {label} <= {limit:.1f}x | {a / b:.3f}x ({a:.2f} ns vs {b:.2f} ns) | {'yes' if met else '**no**'} |")
+        target(f"{label} <= {limit:.1f}x", f"{a / b:.3f}x ({a:.2f} ns vs {b:.2f} ns)", a / b <= limit,
+               f"{label} <= {limit:.1f}x: {a / b:.2f}x, over by {100 * (a / b / limit - 1):.0f}%")
 
     bs_coh = "BM_Evaluate/method:2/coherent:1/faces:50000"
     bs_rnd = "BM_Evaluate/method:2/coherent:0/faces:1000000"
@@ -182,11 +179,8 @@ def main():
     speed_row("evaluateNormals (batch) vs scalar inline Phong, coherent hits, 50K faces",
               "BM_EvaluateBatch/method:2/coherent:1/faces:50000", "BM_InlinePhong/method:1/coherent:1/faces:50000", 1.0)
     bpf = [r["bytes_per_face"] for r in rows if r["method"] == "bspline" and r["regime"] == DEFAULT]
-    met = max(bpf) <= 64.0
-    all_met &= met
-    if not met:
-        misses.append(f"memoryBytes() <= 64 per face: up to {max(bpf):.1f}")
-    w(f"| memoryBytes() <= 64 per face (every surface) | {min(bpf):.1f} to {max(bpf):.1f} | {'yes' if met else '**no**'} |")
+    target("memoryBytes() <= 64 per face (every surface)", f"{min(bpf):.1f} to {max(bpf):.1f}", max(bpf) <= 64.0,
+           f"memoryBytes() <= 64 per face: up to {max(bpf):.1f}")
     w("")
     w("All targets met." if all_met else "Targets marked **no** are missed; see \"Misses\" at the end.")
     w("")
