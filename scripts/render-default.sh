@@ -7,14 +7,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build/render}
 out=${1:-$root/docs/images/comparison.png}
-jobs=$(nproc 2>/dev/null || echo 2)
 start=$(date +%s.%N)
 
-"$root/scripts/install-dependencies.sh"
-# Only what the picture needs: the library, the suite's generators and bsn-render.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
-    -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_EXAMPLES=ON >/dev/null
-cmake --build "$build" -j "$jobs" --target bsn-render
+"$root/scripts/build-render.sh" "$build"
 
 mkdir -p "$(dirname "$out")"
 "$build/examples/render/bsn-render" --compare flat,phong,bspline,subdiv:2 --columns 2 \
