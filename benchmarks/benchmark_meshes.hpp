@@ -10,6 +10,17 @@
 
 namespace bsnormal::bench {
 
+/// The methods the benchmarks time, with the names their runs carry: "BM_Evaluate/BSpline/...",
+/// "BM_Build/PN/...". scripts/report.py finds the runs by these names, so they are written here
+/// once, not derived from the enum's values (whose order would then be a silent contract with the
+/// script). The library may grow a name function; these names must stay as they are regardless.
+struct NamedMethod {
+    const char* name;
+    Method method;
+};
+inline constexpr NamedMethod kMethods[] = {
+    {"Flat", Method::Flat}, {"Phong", Method::Phong}, {"BSpline", Method::BSpline}, {"PN", Method::PN}};
+
 /// A torus with about `faces` triangles (an s x s/2 grid: R = 1, r = 0.35), cached.
 const Mesh& torusWithFaces(std::size_t faces);
 

@@ -4,14 +4,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 using namespace bsnormal;
 using namespace bsnormal::bench;
 
 namespace {
 
-void BM_Build(benchmark::State& state) {
-    const auto method = static_cast<Method>(state.range(0));
-    const Mesh& mesh = torusWithFaces(std::size_t(state.range(1)));
+void BM_Build(benchmark::State& state, Method method) {
+    const Mesh& mesh = torusWithFaces(std::size_t(state.range(0)));
     std::size_t bytes = 0;
     for (auto _ : state) {
         NormalField field = NormalField::build(mesh.view(), {method});
@@ -25,9 +26,14 @@ void BM_Build(benchmark::State& state) {
         benchmark::Counter(double(state.iterations()) * faces, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-}  // namespace
+// Run names: "BM_Build/BSpline/faces:1000" (kMethods names the methods).
+[[maybe_unused]] const bool registered = [] {
+    for (const NamedMethod& m : kMethods)
+        benchmark::RegisterBenchmark((std::string("BM_Build/") + m.name).c_str(), BM_Build, m.method)
+            ->ArgNames({"faces"})
+            ->ArgsProduct({{1000, 10000, 100000, 1000000, 4000000}})
+            ->Unit(benchmark::kMillisecond);
+    return true;
+}();
 
-BENCHMARK(BM_Build)
-    ->ArgNames({"method", "faces"})
-    ->ArgsProduct({{0, 1, 2, 3}, {1000, 10000, 100000, 1000000, 4000000}})
-    ->Unit(benchmark::kMillisecond);
+}  // namespace

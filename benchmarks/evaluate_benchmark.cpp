@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
 using namespace bsnormal;
 using namespace bsnormal::bench;
@@ -34,10 +35,9 @@ void report(benchmark::State& state, std::size_t perIteration) {
         double(state.iterations()) * double(perIteration), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Evaluate(benchmark::State& state) {
-    const auto method = static_cast<Method>(state.range(0));
-    const auto order = static_cast<Order>(state.range(1));
-    const NormalField& field = fieldFor(method, std::size_t(state.range(2)));
+void BM_Evaluate(benchmark::State& state, Method method) {
+    const auto order = static_cast<Order>(state.range(0));
+    const NormalField& field = fieldFor(method, std::size_t(state.range(1)));
     const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
     for (auto _ : state) {
         glm::vec3 sum(0.0f);
@@ -50,10 +50,9 @@ void BM_Evaluate(benchmark::State& state) {
 }
 
 // evaluateNormals over the same hits: no call per hit.
-void BM_EvaluateBatch(benchmark::State& state) {
-    const auto method = static_cast<Method>(state.range(0));
-    const auto order = static_cast<Order>(state.range(1));
-    const NormalField& field = fieldFor(method, std::size_t(state.range(2)));
+void BM_EvaluateBatch(benchmark::State& state, Method method) {
+    const auto order = static_cast<Order>(state.range(0));
+    const NormalField& field = fieldFor(method, std::size_t(state.range(1)));
     const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
     std::vector<glm::vec3> normals(hits.size());
     for (auto _ : state) {
@@ -67,8 +66,8 @@ void BM_EvaluateBatch(benchmark::State& state) {
 
 // What a user writes without bsnormal: indexed vertex normals, blended and normalized inline.
 void BM_InlinePhong(benchmark::State& state) {
-    const auto order = static_cast<Order>(state.range(1));
-    const Mesh& mesh = torusWithFaces(std::size_t(state.range(2)));
+    const auto order = static_cast<Order>(state.range(0));
+    const Mesh& mesh = torusWithFaces(std::size_t(state.range(1)));
     std::vector<glm::vec3> normals(mesh.positions.size(), glm::vec3(0.0f));
     for (const auto& t : mesh.triangles) {
         const glm::vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
@@ -92,17 +91,24 @@ void BM_InlinePhong(benchmark::State& state) {
     report(state, hits.size());
 }
 
-void evaluateSizes(benchmark::internal::Benchmark* b, bool library) {
-    b->ArgNames({"method", "coherent", "faces"});
+// Run names: "BM_Evaluate/BSpline/coherent:1/faces:50000" (kMethods names the methods),
+// "BM_InlinePhong/coherent:1/faces:50000".
+void evaluateSizes(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"coherent", "faces"});
     for (int order : {kRandom, kCoherent})
-        for (std::int64_t faces : {1000, 10000, 50000, 100000, 1000000})
-            for (int method : library ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{1})
-                b->Args({method, order, faces});
+        for (std::int64_t faces : {1000, 10000, 50000, 100000, 1000000}) b->Args({order, faces});
     b->Unit(benchmark::kMillisecond);
 }
 
-}  // namespace
+[[maybe_unused]] const bool registered = [] {
+    for (const NamedMethod& m : kMethods)
+        benchmark::RegisterBenchmark((std::string("BM_Evaluate/") + m.name).c_str(), BM_Evaluate, m.method)
+            ->Apply(evaluateSizes);
+    for (const NamedMethod& m : kMethods)
+        benchmark::RegisterBenchmark((std::string("BM_EvaluateBatch/") + m.name).c_str(), BM_EvaluateBatch, m.method)
+            ->Apply(evaluateSizes);
+    benchmark::RegisterBenchmark("BM_InlinePhong", BM_InlinePhong)->Apply(evaluateSizes);
+    return true;
+}();
 
-BENCHMARK(BM_Evaluate)->Apply([](auto* b) { evaluateSizes(b, true); });
-BENCHMARK(BM_EvaluateBatch)->Apply([](auto* b) { evaluateSizes(b, true); });
-BENCHMARK(BM_InlinePhong)->Apply([](auto* b) { evaluateSizes(b, false); });
+}  // namespace

@@ -30,8 +30,9 @@ DEFAULT = "angle"  # Options::weighting's default: the measurements below are wh
 # (surface, B-spline's mean error limit as a multiple of Phong's, whether its kink is a target too)
 ERROR_TARGETS = [("torus 48x12", 0.75, True), ("torus 24x8", 0.75, True), ("ellipsoid", 0.75, True),
                  ("UV sphere", 1.0, False), ("icosphere", 1.0, False), ("cylinder", 1.0, False)]
-# The methods the benchmarks time, by the Method values benchmarks/*.cpp pass: "BM_Evaluate/method:2/...".
-BENCH_NAME = {"flat": "method:0", "phong": "method:1", "bspline": "method:2", "pn": "method:3"}
+# The methods the benchmarks time, by the names their runs carry (kMethods in
+# benchmarks/benchmark_meshes.hpp): "BM_Evaluate/BSpline/coherent:1/faces:50000".
+BENCH_NAME = {"flat": "Flat", "phong": "Phong", "bspline": "BSpline", "pn": "PN"}
 EVALUATE_SIZES = [1000, 10000, 50000, 100000, 1000000]
 BUILD_SIZES = [1000, 10000, 100000, 1000000, 4000000]
 PLOT = "results/speed_vs_error.png"  # relative to OUT_DIR, as the page links it
@@ -101,7 +102,8 @@ def load_benchmarks(path):
 
 
 def run_name(benchmark, method=None, **args):
-    """A run's name as benchmarks/*.cpp register it, e.g. BM_Evaluate/method:2/coherent:1/faces:50000."""
+    """A run's name as benchmarks/*.cpp register it, e.g. BM_Evaluate/BSpline/coherent:1/faces:50000
+    (method None for BM_InlinePhong, which has none)."""
     parts = [benchmark] + ([BENCH_NAME[method]] if method else []) + [f"{k}:{v}" for k, v in args.items()]
     return "/".join(parts)
 
@@ -190,12 +192,12 @@ def targets_section(rows, medians):
         return run_name(benchmark, method, coherent=coherent, faces=faces)
 
     bs_coh, bs_rnd = evaluate("BM_Evaluate", "bspline", 1, 50000), evaluate("BM_Evaluate", "bspline", 0, 1000000)
-    inline_coh = evaluate("BM_InlinePhong", "phong", 1, 50000)
+    inline_coh = evaluate("BM_InlinePhong", None, 1, 50000)
     t.speed(medians, "evaluateNormal vs inline Phong, coherent hits, 50K faces", bs_coh, inline_coh, 2.0)
     t.speed(medians, "evaluateNormal vs the library's Phong, coherent hits, 50K faces", bs_coh,
             evaluate("BM_Evaluate", "phong", 1, 50000), 2.0)
     t.speed(medians, "evaluateNormal vs inline Phong, random hits, 1M faces", bs_rnd,
-            evaluate("BM_InlinePhong", "phong", 0, 1000000), 2.5)
+            evaluate("BM_InlinePhong", None, 0, 1000000), 2.5)
     t.speed(medians, "evaluateNormal vs the library's Phong, random hits, 1M faces", bs_rnd,
             evaluate("BM_Evaluate", "phong", 0, 1000000), 2.5)
     t.speed(medians, "evaluateNormals (batch) vs scalar inline Phong, coherent hits, 50K faces",
@@ -354,7 +356,7 @@ def benchmarks_section(medians):
     w = lines.append
     entries = [(f"evaluateNormal {LABEL[m]}", "BM_Evaluate", m) for m in BENCH_NAME]
     entries.append(("evaluateNormals BSpline (batch)", "BM_EvaluateBatch", "bspline"))
-    entries.append(("inline Phong", "BM_InlinePhong", "phong"))
+    entries.append(("inline Phong", "BM_InlinePhong", None))
     for coherent in (1, 0):
         w(f"**{'Coherent' if coherent else 'Random'} hits**")
         w("")
