@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Reproduces the seed paper's Tables 1-4 with bsn-render and writes docs/paper/tables.md.
+"""Reproduces the seed paper's Tables 1-4 with bsn-render and writes docs/generated/paper/tables.md.
 
 Table 1: render time of each method relative to Flat, per model (median of --rounds renders).
 Table 2: peak resident memory relative to Flat (each render is its own process).
@@ -254,7 +254,8 @@ def cpu_name():
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--program", required=True, help="the bsn-render executable")
-    parser.add_argument("--out", default="docs/paper", help="folder for tables.md and the PNGs (default: docs/paper)")
+    parser.add_argument("--out", default="docs/generated/paper",
+                        help="folder for tables.md and the PNGs (default: docs/generated/paper)")
     parser.add_argument("--meshes", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared",
                                                          "data", "meshes"),
                         help="folder of the paper's file models (default: ../shared/data/meshes beside the repository)")

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The README's run command: installs the dependencies, builds bsn-render and renders the default
 # comparison, flat | phong | bspline | Loop subdivision x2, on the seed paper's Ball, Monkey and Torus,
-# to docs/images/comparison.png (or the path given).
+# to docs/generated/images/comparison.png (or the path given).
 # Usage: scripts/render-default.sh [out.png]   (build folder: $BUILD_DIR, default build/render)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build/render}
-out=${1:-$root/docs/images/comparison.png}
+out=${1:-$root/docs/generated/images/comparison.png}
 start=$(date +%s.%N)
 
 "$root/scripts/build-render.sh" "$build"

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The speed-against-error report: builds (Release), runs the suite (bsn-report) and the benchmarks,
-# and writes docs/results.md, docs/results/speed_vs_error.png and the raw figures in docs/results/.
+# and writes docs/generated/results.md, docs/generated/results/speed_vs_error.png and the raw figures
+# in docs/generated/results/ (the notes under "Misses" come from the hand-kept docs/results-notes.md).
 # Takes about 10 minutes on 2 cores. Usage: scripts/report.sh [build-dir]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/report}
-out=$root/docs/results
+out=$root/docs/generated/results
 "$root/scripts/install-dependencies.sh"
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
@@ -27,5 +28,5 @@ mkdir -p "$out"
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
     --benchmark_min_time=0.1 --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json \
     --benchmark_report_aggregates_only=true
-/usr/bin/python3 "$root/scripts/report.py" "$out/suite.csv" "$out/benchmarks.json" "$out/machine.txt" "$root/docs"
-echo "wrote $root/docs/results.md"
+/usr/bin/python3 "$root/scripts/report.py" "$out/suite.csv" "$out/benchmarks.json" "$out/machine.txt" "$root/docs/generated"
+echo "wrote $root/docs/generated/results.md"
