@@ -12,7 +12,7 @@ order rotated from round to round, so that the ratios come from renders taken si
 shared machine's drift falls on all methods alike.
 
 Usage: scripts/paper_tables.py --program build/render/examples/render/bsn-render [--rounds 11]
-                               [--meshes ../shared/data/meshes]
+                               [--meshes data/meshes]
 """
 
 import argparse
@@ -25,13 +25,18 @@ import subprocess
 import sys
 import tempfile
 
+REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MESHES = os.path.join(REPOSITORY, "data", "meshes")  # the default --meshes
+SUZANNE = os.path.join(REPOSITORY, "examples", "render", "models", "suzanne.obj")  # not in data/meshes
+
 # The seed paper's ten models: (title, key, how bsn-render gets it, the paper's face count, the
 # paper's Table 1 and Table 2 figures for B-spline relative to plain ray tracing). The primitives
-# come from the project's generators; the others are files in the shared test meshes (--meshes),
-# all y-up. The paper's Unicorn and Skull were not found: bunny_lowres and skull_low_resolution
-# stand in. Magnolia's petals are thin closed shells whose rims a crease angle keeps sharp:
-# smoothed across them (180 degrees), top and bottom normals cancel to grazing ones in every method
-# but Flat, and the petals show black stripes.
+# come from the project's generators; the others are files, all y-up: in the repository's
+# data/meshes (--meshes), but for Suzanne, the copy shipped with bsn-render (a full path). The
+# paper's Unicorn and Skull were not found: bunny_lowres and skull_low_resolution stand in.
+# Magnolia's petals are thin closed shells whose rims a crease angle keeps sharp: smoothed across
+# them (180 degrees), top and bottom normals cancel to grazing ones in every method but Flat, and
+# the petals show black stripes.
 MODELS = [
     ("Ball", "ball", ["--model", "ball"], 960, 2.3233, 1.001),
     ("Torus", "torus", ["--model", "torus"], 1152, 2.8862, 1.000),
@@ -40,7 +45,7 @@ MODELS = [
     ("Gourd", "gourd", ["--mesh", "gourd.obj", "--up", "y"], 648, 2.1594, 1.0035),
     ("Magnolia", "magnolia", ["--mesh", "magnolia.obj", "--up", "y", "--crease", "70"], 1372, 2.1955, 1.0041),
     ("Unicorn (bunny_lowres)", "bunny_lowres", ["--mesh", "bunny_lowres.obj", "--up", "y"], 1572, 2.1318, 1.000),
-    ("Monkey", "suzanne", ["--mesh", "suzanne.obj", "--up", "y"], 968, 3.1049, 1.000),
+    ("Monkey", "suzanne", ["--mesh", SUZANNE, "--up", "y"], 968, 3.1049, 1.000),
     ("Dolphin", "dolphins", ["--mesh", "dolphins.obj", "--up", "y"], 1692, 2.1896, 1.000),
     ("Skull (skull_low_resolution)", "skull", ["--mesh", "skull_low_resolution.obj", "--up", "y"], 7120, 2.9137, 1.000),
 ]
@@ -66,9 +71,10 @@ def render(program, args):
 
 
 def source(model, meshes):
-    """bsn-render's flags that pick the model: a generator, or a file under `meshes`."""
+    """bsn-render's flags that pick the model: a generator, a file under `meshes`, or a file by its
+    full path."""
     args = list(model[2])
-    if args[0] == "--mesh":
+    if args[0] == "--mesh" and not os.path.isabs(args[1]):
         args[1] = os.path.join(meshes, args[1])
     return args
 
@@ -167,8 +173,8 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     add(f"- {args.rounds} rounds; in each, every model with every method, the order of the methods rotated from"
         " round to round. Times are medians over the rounds, ratios are of those medians, from this one run.")
     add("- Models: the paper's Ball (UV sphere 32x16), Torus (48x12), Cone (32 segments) and Icosphere (80) from"
-        " the project's generators; Gourd, Magnolia, Monkey (Blender's Suzanne) and Dolphin from the shared test"
-        " meshes (`../shared/data/meshes`, provenance and licences in its SOURCES.md). The paper's Unicorn and"
+        f" the project's generators; Gourd, Magnolia and Dolphin from {meshes_text(args.meshes)}, Monkey (Blender's"
+        " Suzanne) from `examples/render/models/suzanne.obj` (bsn-render's own copy). The paper's Unicorn and"
         " Skull were not found: the Stanford bunny at low resolution (`bunny_lowres.obj`, 3000 triangles, Stanford"
         " terms) and `skull_low_resolution.obj` (10312 triangles, CC BY 3.0, from odedstein/meshes) stand in for"
         " them, with more triangles than the paper's. Triangle counts are ours, the paper's in brackets.")
@@ -240,6 +246,13 @@ def write_tables(path, args, times, cpu, memory, triangles, rays, files, loads):
     return median, peak
 
 
+def meshes_text(meshes):
+    """Where the file models came from, for the tables' notes."""
+    if os.path.abspath(meshes) == os.path.abspath(MESHES):
+        return "`data/meshes` (provenance and terms in data/README.md and data/meshes/SOURCES.md)"
+    return f"`{meshes}`"
+
+
 def cpu_name():
     try:
         with open("/proc/cpuinfo") as f:
@@ -254,11 +267,10 @@ def cpu_name():
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--program", required=True, help="the bsn-render executable")
-    parser.add_argument("--out", default="docs/generated/paper",
-                        help="folder for tables.md and the PNGs (default: docs/generated/paper)")
-    parser.add_argument("--meshes", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared",
-                                                         "data", "meshes"),
-                        help="folder of the paper's file models (default: ../shared/data/meshes beside the repository)")
+    parser.add_argument("--out", default=os.path.join(REPOSITORY, "docs", "generated", "paper"),
+                        help="folder for tables.md and the PNGs (default: the repository's docs/generated/paper)")
+    parser.add_argument("--meshes", default=MESHES,
+                        help="folder of the paper's file models but Suzanne (default: the repository's data/meshes)")
     parser.add_argument("--rounds", type=int, default=11, help="renders per model and method, >= 5 (default: 11)")
     parser.add_argument("--size", default="1024x768", help="picture size for Tables 1 and 2 (default: 1024x768)")
     parser.add_argument("--threads", type=int, default=0, help="render threads, 0: all (default: 0)")
