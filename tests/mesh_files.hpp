@@ -53,8 +53,8 @@ inline Mesh loadText(const std::string& name, std::string_view bytes, const Load
     return loadMesh(writeFile(name, bytes), options);
 }
 
-/// The shared test meshes (../shared/data/meshes beside the repository). A missing folder fails
-/// the test that asks for it: these tests must never pass by finding nothing.
+/// The real test meshes (data/meshes in the repository; sources and terms in data/README.md). A
+/// missing folder fails the test that asks for it: these tests must never pass by finding nothing.
 inline std::filesystem::path meshDir() {
     const std::filesystem::path dir = BSNORMAL_TEST_MESHES;
     INFO("test meshes expected in " << dir.string());

@@ -1,4 +1,4 @@
-// Real third-party meshes (../shared/data/meshes), broken ones included: each loads with the
+// Real third-party meshes (data/meshes), broken ones included: each loads with the
 // counts SOURCES.md gives, and the broken ones build with every method and evaluate finite unit
 // normals everywhere.
 
