@@ -1,5 +1,3 @@
-find_package(benchmark CONFIG REQUIRED)
-
 # evaluateNormal and NormalField::build timed separately, over prepared inputs.
 add_executable(bsnormal_benchmarks evaluate_benchmark.cpp build_benchmark.cpp benchmark_meshes.cpp)
-target_link_libraries(bsnormal_benchmarks PRIVATE bsnormal::bsnormal bsnormal_suite benchmark::benchmark_main)
+target_link_libraries(bsnormal_benchmarks PRIVATE bsnormal_suite bsnormal::bsnormal benchmark::benchmark_main)

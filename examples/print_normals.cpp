@@ -4,6 +4,7 @@
 //   bsn-print-normals [hits]
 #include <bsnormal/bsnormal.hpp>
 
+#include "names.hpp"
 #include "surfaces.hpp"
 
 #include <glm/geometric.hpp>
@@ -19,7 +20,6 @@ int main(int argc, char** argv) {
     const bsnormal::MeshView mesh = torus.mesh.viewWithoutNormals();
 
     const bsnormal::Method methods[] = {bsnormal::Method::Flat, bsnormal::Method::Phong, bsnormal::Method::BSpline};
-    const char* names[] = {"flat", "phong", "bspline"};
     bsnormal::NormalField fields[3];
     for (int m = 0; m < 3; ++m) fields[m] = bsnormal::NormalField::build(mesh, {methods[m]});
 
@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
         for (int m = 0; m < 3; ++m) {
             const glm::vec3 n = fields[m].evaluateNormal(face, uv);
             const double angle = std::acos(std::clamp(glm::dot(glm::dvec3(n), exact), -1.0, 1.0)) * 180.0 / std::numbers::pi;
-            std::printf("  %-8s (%+.5f %+.5f %+.5f)  %.4f\n", names[m], n.x, n.y, n.z, angle);
+            std::printf("  %-8s (%+.5f %+.5f %+.5f)  %.4f\n", bsnormal::suite::lowerName(methods[m]).c_str(), n.x, n.y, n.z, angle);
         }
     }
     for (int m = 0; m < 3; ++m)
-        std::printf("%-8s memoryBytes %zu (%.1f per face)\n", names[m], fields[m].memoryBytes(),
+        std::printf("%-8s memoryBytes %zu (%.1f per face)\n", bsnormal::suite::lowerName(methods[m]).c_str(), fields[m].memoryBytes(),
                     double(fields[m].memoryBytes()) / double(fields[m].faceCount()));
 }

@@ -7,7 +7,7 @@
 // [crease as a float, if flagged] then the coordinates, the indices, the normals (if flagged), then hits of 4 bytes each
 // (face, u, v, nudge). Missing bytes read as 0.
 
-#include "test_support.hpp"
+#include "metrics.hpp"
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -116,13 +116,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < hits.size(); ++i) {
         const Hit& h = hits[i];
         const glm::vec3 n = field.evaluateNormal(h.face, h.barycentric);
-        if (!test::isUnit(n)) broken("evaluateNormal is not a finite unit vector", h.face, h.barycentric, n);
+        if (!suite::isUnit(n)) broken("evaluateNormal is not a finite unit vector", h.face, h.barycentric, n);
         if (std::memcmp(&n, &batch[i], sizeof n) != 0)
             broken("evaluateNormals differs from evaluateNormal", h.face, h.barycentric, batch[i]);
     }
     for (std::uint32_t f = 0; f < triangleCount; ++f)
         for (int k = 0; k < 3; ++k)
-            if (const glm::vec3 n = field.vertexNormal(f, k); !test::isUnit(n))
+            if (const glm::vec3 n = field.vertexNormal(f, k); !suite::isUnit(n))
                 broken("vertexNormal is not a finite unit vector", f, {}, n);
     return 0;
 }

@@ -2,8 +2,8 @@
 // (content check, reader, weld). Any reader may reject the bytes with Error; what one accepts
 // must be a consistent mesh that NormalField::build accepts and that evaluates to unit normals.
 
-#include "mesh_readers.hpp"
-#include "test_support.hpp"
+#include "io/mesh_readers.hpp"
+#include "metrics.hpp"
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -50,7 +50,7 @@ void checkLoaded(const Mesh& mesh) {
     const std::uint32_t step = std::uint32_t(field.faceCount() / 16) + 1;  // at most 16 faces
     for (std::uint32_t f = 0; f < field.faceCount(); f += step) {
         const glm::vec3 n = field.evaluateNormal(f, {1.0f / 3.0f, 1.0f / 3.0f});
-        if (!test::isUnit(n)) broken("a normal is not unit");
+        if (!suite::isUnit(n)) broken("a normal is not unit");
     }
 }
 

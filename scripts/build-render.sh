@@ -7,5 +7,5 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:?usage: build-render.sh BUILD_DIR}
 "$root/scripts/install-dependencies.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
-    -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_EXAMPLES=ON >/dev/null
+    -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_TOOLS=OFF -DBSNORMAL_BUILD_EXAMPLES=ON >/dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target bsn-render

@@ -11,7 +11,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/robustness}
 jobs=$(nproc 2>/dev/null || echo 2)
 seconds=${FUZZ_SECONDS:-30}
-common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBSNORMAL_BUILD_TESTS=ON
         -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_INSTALL=OFF)
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TSAN_OPTIONS=halt_on_error=1
 
@@ -28,8 +28,8 @@ cmake --build "$out/tsan" -j "$jobs" --target bsnormal_tests
 "$out/tsan/tests/bsnormal_tests" "[concurrency]"
 
 echo "== libFuzzer: corpus replay and ${seconds} s of fuzzing per target (${SECONDS} s so far)"
-cmake -S "$root" -B "$out/fuzz" "${common[@]}" -DBSNORMAL_BUILD_TESTS=OFF \
+cmake -S "$root" -B "$out/fuzz" "${common[@]}" -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_TOOLS=OFF \
     -DBSNORMAL_BUILD_FUZZERS=ON -DBSNORMAL_FUZZ_SECONDS="$seconds"
-cmake --build "$out/fuzz" -j "$jobs"
+cmake --build "$out/fuzz" -j "$jobs" --target fuzz_load_mesh fuzz_build_field
 ctest --test-dir "$out/fuzz" --output-on-failure -j "$jobs"
 echo "== robustness checks passed in ${SECONDS} s"

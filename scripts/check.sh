@@ -1,24 +1,119 @@
 #!/usr/bin/env bash
-# The test command: install the dependencies, build everything, run every test, then the
-# robustness checks (sanitizer builds and fuzzers: scripts/check-robustness.sh).
-# Usage: scripts/check.sh [build-dir]   (default: build/check; the robustness builds go to
-# <build-dir>-robustness)
+# The test command (what CI runs, .ci/run): installs the dependencies, then, from a copy of the
+# tree with no shared/ folder beside it (a user's clone has none, so no test may reach for one):
+#   1. the default build (GCC, every optional part asked for explicitly, the library with
+#      warnings as errors) and every test, then smoke runs of the benchmarks and the report tool;
+#   2. a configure that finds no optional package: the library alone builds and installs, and a
+#      consumer project builds against the install and runs;
+#   3. a shared-library build (BUILD_SHARED_LIBS=ON) with its tests, internal ones included;
+#   4. the library built with clang, warnings as errors;
+#   5. the robustness checks (scripts/check-robustness.sh: sanitizers, ThreadSanitizer, fuzzers).
+#
+# Usage: scripts/check.sh [--quick] [build-dir]
+#   --quick   day-to-day: stage 1's build and tests only, in this tree (default build/quick).
+#   build-dir default: build/check inside the copy (the copy: ${TMPDIR:-/tmp}/bsnormal-check-*/bsnormal).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build/check}
 jobs=$(nproc 2>/dev/null || echo 2)
+quick=0
+if [ "${1:-}" = "--quick" ]; then
+    quick=1
+    shift
+fi
 
-"$root/scripts/install-dependencies.sh"
+stage_start=$SECONDS
+stage() {  # ends the previous stage with its time, names the next
+    echo "== $1 (previous stage $((SECONDS - stage_start)) s, ${SECONDS} s in all)"
+    stage_start=$SECONDS
+}
 
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+# Every part on explicitly: a package that failed to install stops the configure instead of
+# silently dropping its tests.
+all_parts=(-DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=ON -DBSNORMAL_BUILD_TOOLS=ON
+           -DBSNORMAL_BUILD_EXAMPLES=ON -DBSNORMAL_WARNINGS_AS_ERRORS=ON)
+
+if ((quick)); then
+    build=${1:-$root/build/quick}
+    "$root/scripts/install-dependencies.sh"
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
+    cmake --build "$build" -j "$jobs"
+    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    echo "== quick check passed in ${SECONDS} s"
+    exit 0
+fi
+
+# ---- The copy: what a commit of this tree holds, somewhere with no shared/ beside it ---------------
+if [ -z "${BSNORMAL_CHECK_COPY:-}" ]; then
+    "$root/scripts/install-dependencies.sh"
+    # One copy per checkout, kept between runs so that its builds are incremental.
+    copy=${TMPDIR:-/tmp}/bsnormal-check-$(printf '%s' "$root" | cksum | cut -d' ' -f1)/bsnormal
+    mkdir -p "$copy"
+    find "$copy" -mindepth 1 -maxdepth 1 ! -name build -exec rm -rf {} +
+    if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+        # Tracked files and new ones not ignored: what `git add -A && git commit` would hold.
+        (cd "$root" && git ls-files -z --cached --others --exclude-standard |
+            xargs -0 sh -c 'for f; do [ -e "$f" ] && printf "%s\0" "$f"; done' sh |
+            tar --null -T - -cf -) | tar -C "$copy" -xf -
+    else
+        tar -C "$root" --exclude=./build -cf - . | tar -C "$copy" -xf -
+    fi
+    if [ -e "$(dirname "$copy")/shared" ]; then
+        echo "check.sh: $(dirname "$copy")/shared exists; the copy must have no shared/ beside it" >&2
+        exit 1
+    fi
+    echo "== testing a copy of the tree at $copy (no shared/ beside it)"
+    BSNORMAL_CHECK_COPY=1 exec bash "$copy/scripts/check.sh" "$@"
+fi
+build=${1:-$root/build/check}
+
+stage "1. default build (GCC, every part) and every test"
+# Nothing in the tree may name the folder beside the repository that users do not have (the
+# pattern is built from parts so that this file does not name it either).
+beside="../"'shared'
+if grep -rIn --exclude-dir=build -F "$beside" "$root" >&2; then
+    echo "check.sh: the files above name $beside, which a user's clone does not have" >&2
+    exit 1
+fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
-echo "== default build and tests passed in ${SECONDS} s"
-
-# Smoke runs of the measuring tools (the full report: scripts/report.sh).
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
-"$build/suite/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
+"$build/tools/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
 test "$(wc -l < "$build/report-smoke.csv")" -gt 300
-echo "== benchmark and report smoke runs passed at ${SECONDS} s"
 
+stage "2. no optional package: the library alone builds, installs and is consumed"
+minimal=$build-minimal
+rm -rf "$minimal"
+disabled=()
+for package in Catch2 benchmark OpenMesh embree TBB Threads; do
+    disabled+=("-DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON")
+done
+cmake -S "$root" -B "$minimal/build" -DCMAKE_BUILD_TYPE=Release "${disabled[@]}" > "$minimal.log"
+# Every optional part says in one line why it is skipped.
+for part in "the tests" "the benchmarks" "bsn-report" "the example ray tracer bsn-render"; do
+    grep -q "bsnormal: skipping $part" "$minimal.log" || { cat "$minimal.log"; echo "no skip message for $part" >&2; exit 1; }
+done
+cmake --build "$minimal/build" -j "$jobs"
+cmake --install "$minimal/build" --prefix "$minimal/prefix" >/dev/null
+version=$(sed -n 's/^set(PACKAGE_VERSION "\(.*\)")$/\1/p' "$minimal/build/bsnormalConfigVersion.cmake")
+cmake -S "$root/tests/package" -B "$minimal/consumer" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$minimal/prefix" -DBSNORMAL_VERSION="$version" >/dev/null
+cmake --build "$minimal/consumer" -j "$jobs"
+"$minimal/consumer/consumer"
+
+stage "3. shared library (BUILD_SHARED_LIBS=ON) and its tests"
+cmake -S "$root" -B "$build-shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+    -DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_TOOLS=OFF \
+    -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build "$build-shared" -j "$jobs"
+ctest --test-dir "$build-shared" --output-on-failure -j "$jobs"
+
+stage "4. the library with clang, warnings as errors"
+cmake -S "$root" -B "$build-clang" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+    -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_TOOLS=OFF \
+    -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build "$build-clang" -j "$jobs" --target bsnormal
+
+stage "5. robustness: sanitizers and fuzzers"
 "$root/scripts/check-robustness.sh" "$build-robustness"
+stage "all checks passed"

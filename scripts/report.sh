@@ -17,13 +17,13 @@ mkdir -p "$out"
     echo "date:       $(date -u '+%Y-%m-%d %H:%M UTC')"
     echo "commit:     $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
     echo "cpu:        $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
-    echo "kernels:    $("$build/suite/bsn-report" --instruction-set)"
+    echo "kernels:    $("$build/tools/bsn-report" --instruction-set)"
     echo "compiler:   $(c++ --version | head -1)"
     echo "os:         $(. /etc/os-release && echo "$PRETTY_NAME"), kernel $(uname -r)"
     echo "command:    scripts/report.sh"
 } > "$out/machine.txt"
 
-"$build/suite/bsn-report" --out "$out/suite.csv"
+"$build/tools/bsn-report" --out "$out/suite.csv"
 # Repetitions interleaved at random, so that drift of the shared machine spreads over all methods.
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
     --benchmark_min_time=0.1 --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json \

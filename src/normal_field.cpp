@@ -1,114 +1,30 @@
-// NormalField: build = validate -> face geometry -> topology -> fans -> vertex normals -> edge
-// stencils -> face records; evaluate reads one face's records (src/evaluate.hpp).
+// NormalField, the facade: build() runs the pipeline of src/build/ (build/pipeline.cpp); the
+// evaluation reads the records of src/eval/ through the kernel chosen when the field was bound.
 
 #include <bsnormal/normal_field.hpp>
 
-#include "creases.hpp"
-#include "edge_stencils.hpp"
-#include "face_geometry.hpp"
-#include "face_records.hpp"
-#include "kernels.hpp"
-#include "field_storage.hpp"
-#include "topology.hpp"
-#include "validate.hpp"
-#include "vertex_normals.hpp"
-
-#include <algorithm>
+#include "build/pipeline.hpp"
+#include "eval/kernels.hpp"
+#include "eval/records.hpp"
 
 #include <glm/geometric.hpp>
+
+#include <algorithm>
 #include <cassert>
-#include <numbers>
 
 namespace bsnormal {
-namespace detail {
-namespace {
-
-template <class T>
-std::size_t heapBytes(const std::vector<T>& v) {
-    return v.capacity() * sizeof(T);
-}
-
-}  // namespace
-
-std::size_t FieldStorage::memoryBytes() const {
-    return heapBytes(faceNormals) + heapBytes(vertexNormals) + heapBytes(phong) + heapBytes(pn) + heapBytes(bspline) + heapBytes(clampedFaces) +
-           heapBytes(clampedNormals);
-}
-
-const glm::vec3& FieldStorage::clampNormal(std::uint32_t face) const {
-    const auto at = std::lower_bound(clampedFaces.begin(), clampedFaces.end(), face);
-    assert(at != clampedFaces.end() && *at == face);
-    return clampedNormals[std::size_t(at - clampedFaces.begin())];
-}
-
-}  // namespace detail
 
 NormalField NormalField::build(const MeshView& mesh, const Options& options) {
-    detail::validate(mesh, options);
-
-    auto storage = std::make_unique<detail::FieldStorage>();
-    storage->method = options.method;
-    storage->faceCount = static_cast<std::uint32_t>(mesh.triangles.size());
-
-    detail::EdgeTopology topology = detail::buildEdgeTopology(mesh.triangles, mesh.positions.size());
-    detail::FaceGeometry geometry = detail::computeFaceGeometry(mesh.positions, mesh.triangles);
-    detail::assignDegenerateNormals(geometry, mesh.triangles, topology);
-    if (options.method == Method::Flat) {
-        detail::buildFlatRecords(*storage, geometry);
-        return NormalField(std::move(storage));
-    }
-
-    const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
-    detail::Fans fans = detail::findFans(mesh.triangles, topology, geometry, crease);
-    // Everything after works on fans: the topology is freed before the largest temporaries. The
-    // B-spline's edge details keep what they need of it to compute each edge once, not per face.
-    const std::vector<std::uint32_t> firstHalfEdge =
-        options.method == Method::BSpline ? detail::firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
-    topology = {};
-    detail::computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals);
-    switch (options.method) {
-    case Method::Phong:
-        detail::buildPhongRecords(*storage, fans, geometry);
-        break;
-    case Method::PN:
-        detail::buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry);
-        break;
-    case Method::BSpline: {
-        const std::vector<detail::EdgeDetail> details =
-            detail::computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry, firstHalfEdge,
-                                       mesh.normals.empty());
-        detail::buildBSplineRecords(*storage, fans, geometry, details);
-        break;
-    }
-    case Method::Flat:
-        break;
-    }
-    return NormalField(std::move(storage));
+    return NormalField(detail::buildFieldStorage(mesh, options));
 }
 
 void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept {
-    if (storage_) detail::Kernels::evaluateMany(*this, hits, normals);
+    if (storage_) detail::evaluateMany(*storage_, hits, normals);
 }
 
 glm::vec3 NormalField::vertexNormal(std::uint32_t face, int corner) const noexcept {
-    assert(face < faceCount_ && corner >= 0 && corner < 3);
-    switch (method_) {
-    case Method::Flat:
-        return static_cast<const glm::vec3*>(normals_)[face];
-    case Method::Phong: {
-        const auto& r = static_cast<const detail::PhongFace*>(faces_)[face];
-        return glm::vec3(static_cast<const glm::vec4*>(normals_)[r.normal[corner] & detail::kIndexMask]);
-    }
-    case Method::PN: {
-        const auto& n = static_cast<const detail::PNFace*>(faces_)[face].normal[corner];
-        return {n[0], n[1], n[2]};
-    }
-    case Method::BSpline: {
-        const auto& n = static_cast<const detail::BSplineFace*>(faces_)[face].normal[corner];
-        return {n[0], n[1], n[2]};
-    }
-    }
-    return {0.0f, 0.0f, 1.0f};
+    assert(storage_ && face < storage_->faceCount && corner >= 0 && corner < 3);
+    return storage_->vertexNormal(face, corner);
 }
 
 glm::vec3 NormalField::shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0,
@@ -125,29 +41,17 @@ glm::vec3 NormalField::shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric
     return p + offset;
 }
 
-std::size_t NormalField::faceCount() const noexcept { return faceCount_; }
+std::size_t NormalField::faceCount() const noexcept { return storage_ ? storage_->faceCount : 0; }
 std::size_t NormalField::memoryBytes() const noexcept { return storage_ ? storage_->memoryBytes() : 0; }
-Method NormalField::method() const noexcept { return method_; }
+Method NormalField::method() const noexcept { return storage_ ? storage_->method : Method::Flat; }
 
 NormalField::NormalField(std::unique_ptr<detail::FieldStorage> storage) noexcept : storage_(std::move(storage)) {
     bind();
 }
 
 void NormalField::bind() noexcept {
-    const detail::FieldStorage* s = storage_.get();
-    method_ = s ? s->method : Method::Flat;
-    faceCount_ = s ? s->faceCount : 0;
-    normals_ = nullptr;
-    if (s) normals_ = s->method == Method::Flat ? static_cast<const void*>(s->faceNormals.data()) : s->vertexNormals.data();
-    midScale_ = s ? s->midScale : 0.0f;
-    skewScale_ = s ? s->skewScale : 0.0f;
-    faces_ = nullptr;
-    kernel_ = detail::Kernels::select(s ? s->method : Method::Flat, s != nullptr);
-    if (s) {
-        if (s->method == Method::Phong) faces_ = s->phong.data();
-        if (s->method == Method::PN) faces_ = s->pn.data();
-        if (s->method == Method::BSpline) faces_ = s->bspline.data();
-    }
+    records_ = storage_ ? storage_->records() : nullptr;
+    kernel_ = detail::selectKernel(storage_.get());
 }
 
 NormalField::NormalField() noexcept { bind(); }

@@ -1,44 +1,40 @@
-find_package(Catch2 2 CONFIG REQUIRED)
-find_package(Threads REQUIRED)
+# The tests: api/ through the public headers only, internal/ of the preprocessing steps and the
+# kernels, support/ their helpers, package/ a consumer of the installed package. The tools' own
+# tests are in tools/tests, the example tracer's in examples/render/tests.
 include(Catch)
 
-# Public-API tests: only what a user can see.
+# Public-API tests, linked to the library as a user links it (static or shared).
 add_executable(bsnormal_tests
-    main.cpp
-    normal_field_properties_test.cpp
-    normal_field_bad_input_test.cpp
-    normal_field_hard_cases_test.cpp
-    normal_field_invariance_test.cpp
-    load_mesh_test.cpp
-    real_meshes_test.cpp
-    concurrency_test.cpp
-    suite_test.cpp)
-target_link_libraries(bsnormal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2 Threads::Threads)
+    support/main.cpp
+    api/normal_field_properties_test.cpp
+    api/normal_field_bad_input_test.cpp
+    api/normal_field_hard_cases_test.cpp
+    api/normal_field_invariance_test.cpp
+    api/load_mesh_test.cpp
+    api/real_meshes_test.cpp
+    api/concurrency_test.cpp)
+target_include_directories(bsnormal_tests PRIVATE support)
+target_link_libraries(bsnormal_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2 Threads::Threads)
+# The repository's test meshes (data/meshes; sources and terms in data/README.md).
+target_compile_definitions(bsnormal_tests PRIVATE BSNORMAL_TEST_MESHES="${PROJECT_SOURCE_DIR}/data/meshes"
+    BSNORMAL_SUZANNE="${PROJECT_SOURCE_DIR}/examples/render/models/suzanne.obj")
 catch_discover_tests(bsnormal_tests)
 
-# The shared test meshes live beside the repository (<root>/../shared). The tests that read them
-# fail when the folder is missing; they never skip.
-set(BSNORMAL_TEST_MESHES ${PROJECT_SOURCE_DIR}/../shared/data/meshes)
-cmake_path(NORMAL_PATH BSNORMAL_TEST_MESHES)
-if(NOT IS_DIRECTORY ${BSNORMAL_TEST_MESHES})
-    message(WARNING "test meshes not found at ${BSNORMAL_TEST_MESHES}: the tests that read them will fail")
-endif()
-target_compile_definitions(bsnormal_tests PRIVATE BSNORMAL_TEST_MESHES="${BSNORMAL_TEST_MESHES}")
+# Tests of the steps themselves: the internal headers, and the library's objects linked directly,
+# so that they run against a shared-library build too.
+add_executable(bsnormal_internal_tests
+    support/main.cpp
+    internal/topology_test.cpp
+    internal/edge_details_test.cpp
+    internal/kernels_test.cpp)
+target_include_directories(bsnormal_internal_tests PRIVATE support ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal_suite bsnormal_objects Catch2::Catch2)
+catch_discover_tests(bsnormal_internal_tests TEST_PREFIX "internal.")
 
-# Tests of the preprocessing steps themselves (need the internal headers and a static library).
-if(NOT BUILD_SHARED_LIBS)
-    add_executable(bsnormal_internal_tests
-        main.cpp
-        topology_test.cpp
-        edge_stencils_test.cpp
-        evaluate_kernels_test.cpp)
-    target_include_directories(bsnormal_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal::bsnormal bsnormal_suite Catch2::Catch2)
-    catch_discover_tests(bsnormal_internal_tests)
-endif()
-
-# The CMake package, consumed from the build tree and from an install tree.
-set(consumer_options -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+# The CMake package, consumed from the build tree and from an install tree; the consumer asks for
+# this project's version, so a version file that refused it would fail here.
+set(consumer_options -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBSNORMAL_VERSION=${BSNORMAL_MINOR_VERSION})
 add_test(NAME package.build_tree
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
         ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/package-build-tree

@@ -1,9 +1,7 @@
 # bsn-render: a small Whitted ray tracer (Embree 3, PNG through stb) that shades with bsnormal
 # through its public API, and the seed paper's comparisons (docs/render.md).
-find_package(embree 3 CONFIG REQUIRED)   # libembree-dev; its config needs libtbb-dev
-find_package(Threads REQUIRED)
-# libstb-dev has no CMake package: headers only, the implementation is compiled in image.cpp.
-find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+# Embree, Threads and stb's headers (STB_INCLUDE_DIR; libstb-dev has no CMake package, the
+# implementation is compiled in image.cpp) are found by the top-level CMakeLists.txt.
 
 # The built-in scenes are the files in scenes/, compiled in: one definition, readable as examples.
 file(READ scenes/default.scene DEFAULT_SCENE)
@@ -35,10 +33,10 @@ add_library(bsn_render_core STATIC
 set_target_properties(bsn_render_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(bsn_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bsn_render_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(bsn_render_core PUBLIC bsnormal::bsnormal bsnormal_suite embree Threads::Threads)
+target_link_libraries(bsn_render_core PUBLIC bsnormal_suite bsnormal_loop bsnormal::bsnormal embree Threads::Threads)
 target_compile_features(bsn_render_core PUBLIC cxx_std_20)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(bsn_render_core PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion)
+    target_compile_options(bsn_render_core PRIVATE ${BSNORMAL_WARNINGS})
 endif()
 
 add_executable(bsn-render main.cpp)
@@ -48,8 +46,7 @@ if(BSNORMAL_INSTALL)
     install(DIRECTORY scenes models DESTINATION ${INSTALLED_DATA_DIR})
 endif()
 
-if(BSNORMAL_BUILD_TESTS)
-    find_package(Catch2 2 CONFIG REQUIRED)
+if(BSNORMAL_WITH_TESTS)
     include(Catch)
     add_executable(bsn_render_tests
         tests/main.cpp
@@ -86,13 +83,11 @@ if(BSNORMAL_BUILD_TESTS)
     bsn_render_test(compare "--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
                     CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
     bsn_render_test(example_scene "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48")
-    # Mesh files: a real one from the shared test meshes (y-up, per-corner normals, open), with
-    # each of its options.
-    set(TEST_MESHES ${PROJECT_SOURCE_DIR}/../shared/data/meshes)
-    cmake_path(NORMAL_PATH TEST_MESHES)
-    bsn_render_test(mesh_file "--mesh;${TEST_MESHES}/dolphins.obj;--up;y;--compare;bspline,subdiv:1;--size;64x48"
+    # Mesh files: real ones from the repository's test meshes (y-up, per-corner normals, open),
+    # with each of their options.
+    bsn_render_test(mesh_file "--mesh;${PROJECT_SOURCE_DIR}/data/meshes/dolphins.obj;--up;y;--compare;bspline,subdiv:1;--size;64x48"
                     CHECKS -DEXPECT_PICTURES=2 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=48)
-    bsn_render_test(mesh_file_normals "--mesh;${TEST_MESHES}/suzanne.obj;--normals;file;--crease;60;--method;pn;--size;64x48")
+    bsn_render_test(mesh_file_normals "--mesh;${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj;--normals;file;--crease;60;--method;pn;--size;64x48")
     # The installed program renders the default scene with the Monkey from the install tree's data.
     if(BSNORMAL_INSTALL)
         set(installed_prefix ${PROJECT_BINARY_DIR}/tests/package-prefix)

@@ -1,5 +1,7 @@
 #include "method.hpp"
 
+#include "names.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
@@ -8,31 +10,33 @@ namespace bsn_render {
 
 namespace {
 
-// bsnormal's methods as a run spells them and as a picture's caption names them.
-struct MethodName {
+// bsnormal's methods as a picture's caption names them; a run spells them as the tools do
+// (suite::lowerName: "flat", "phong", "bspline", "pn").
+struct MethodLabel {
     bsnormal::Method method;
-    std::string_view name, label;
+    std::string_view label;
 };
-constexpr MethodName kMethodNames[] = {{bsnormal::Method::Flat, "flat", "FLAT"},
-                                       {bsnormal::Method::Phong, "phong", "PHONG"},
-                                       {bsnormal::Method::BSpline, "bspline", "B-SPLINE"},
-                                       {bsnormal::Method::PN, "pn", "PN"}};
+constexpr MethodLabel kMethodLabels[] = {{bsnormal::Method::Flat, "FLAT"},
+                                         {bsnormal::Method::Phong, "PHONG"},
+                                         {bsnormal::Method::BSpline, "B-SPLINE"},
+                                         {bsnormal::Method::PN, "PN"}};
 
-const MethodName& namesOf(bsnormal::Method method) {
-    return *std::find_if(std::begin(kMethodNames), std::end(kMethodNames),
-                         [&](const MethodName& n) { return n.method == method; });
+std::string_view labelOf(bsnormal::Method method) {
+    return std::find_if(std::begin(kMethodLabels), std::end(kMethodLabels),
+                        [&](const MethodLabel& n) { return n.method == method; })
+        ->label;
 }
 
 }  // namespace
 
 std::string ShadingMethod::name() const {
     if (subdivisions > 0) return "subdiv:" + std::to_string(subdivisions);
-    return std::string(namesOf(normals).name);
+    return bsnormal::suite::lowerName(normals);
 }
 
 std::string ShadingMethod::label() const {
     if (subdivisions > 0) return "SUBDIV X" + std::to_string(subdivisions) + " + PHONG";
-    return std::string(namesOf(normals).label);
+    return std::string(labelOf(normals));
 }
 
 std::optional<int> parseWholeNumber(std::string_view text, int low, int high) {
@@ -43,8 +47,8 @@ std::optional<int> parseWholeNumber(std::string_view text, int low, int high) {
 }
 
 ShadingMethod parseMethod(std::string_view text) {
-    for (const MethodName& n : kMethodNames)
-        if (text == n.name) return {n.method, 0};
+    for (const MethodLabel& n : kMethodLabels)
+        if (text == bsnormal::suite::lowerName(n.method)) return {n.method, 0};
     constexpr std::string_view prefix = "subdiv:";
     if (text.starts_with(prefix)) {
         if (const std::optional<int> k = parseWholeNumber(text.substr(prefix.size()), 1, kMaxSubdivisions))

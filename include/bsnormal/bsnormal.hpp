@@ -5,3 +5,4 @@
 #include <bsnormal/mesh.hpp>
 #include <bsnormal/mesh_view.hpp>
 #include <bsnormal/normal_field.hpp>
+#include <bsnormal/options.hpp>

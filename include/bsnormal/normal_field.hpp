@@ -8,6 +8,7 @@
 
 #include <bsnormal/export.hpp>
 #include <bsnormal/mesh_view.hpp>
+#include <bsnormal/options.hpp>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -20,42 +21,8 @@
 namespace bsnormal {
 
 namespace detail {
-struct FieldStorage;  // the records: src/field_storage.hpp
-struct Kernels;       // the evaluation of each method: src/kernels.cpp
+struct FieldStorage;  // what a build made; defined in the library only
 }
-
-/// How the normal inside a face is computed. Chosen at build time; the field stores only what
-/// the chosen method reads.
-enum class Method : std::uint8_t {
-    Flat,     ///< the face's geometric normal: faceted
-    Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
-    BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
-    PN,       ///< quadratic normals of curved PN triangles (Vlachos et al. 2001), a baseline
-};
-
-/// How computed vertex normals weight the normals of the faces around a vertex. Ignored when the
-/// mesh supplies normals.
-enum class VertexWeighting : std::uint8_t {
-    Uniform,  ///< plain average of the unit face normals (the seed paper's choice)
-    Area,     ///< weighted by face area
-    Angle,    ///< weighted by the face's corner angle at the vertex (Thurmer and Wuthrich 1998)
-};
-
-struct Options {
-    Method method = Method::BSpline;
-    /// Default chosen by measurement: docs/results.md, "Choice of the default weighting".
-    VertexWeighting weighting = VertexWeighting::Angle;
-    /// An edge whose dihedral angle (the angle between its two face normals) exceeds this stays
-    /// hard: the faces on either side get separate vertex normals and nothing is smoothed across
-    /// it. In [0, 180]; 180 keeps every manifold, consistently wound edge smooth.
-    float creaseAngleDegrees = 180.0f;
-};
-
-/// One shading query for NormalField::evaluateNormals: the same arguments as evaluateNormal.
-struct Hit {
-    std::uint32_t face;      ///< index into MeshView::triangles, < faceCount()
-    glm::vec2 barycentric;   ///< (u, v): weights of the face's second and third vertex
-};
 
 /// An immutable normal field over one mesh. Build once (allocates, may throw), then evaluate from
 /// any number of threads (const, noexcept, allocation-free). Copies share nothing mutable.
@@ -82,7 +49,9 @@ public:
     /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
     /// to the vertex normal at each vertex and, across smooth edges, continuous between faces.
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
-        return kernel_(*this, face, barycentric);  // the build's method, without a switch per hit
+        // The build's method, without a switch per hit; the record array and the storage are read
+        // side by side, so that nothing is found through a pointer found through another.
+        return kernel_(records_, storage_.get(), face, barycentric);
     }
 
     /// evaluateNormal for many hits at once: normals[i] = evaluateNormal(hits[i].face,
@@ -119,20 +88,16 @@ public:
     ~NormalField();
 
 private:
-    using Kernel = glm::vec3 (*)(const NormalField&, std::uint32_t, glm::vec2) noexcept;
-    friend struct detail::Kernels;
+    // Everything below is the library's own: opaque here, so that a user sees the contract only.
+    using Kernel = glm::vec3 (*)(const void* records, const detail::FieldStorage* storage, std::uint32_t face,
+                                 glm::vec2 barycentric) noexcept;
 
     explicit NormalField(std::unique_ptr<detail::FieldStorage> storage) noexcept;
-    void bind() noexcept;
+    void bind() noexcept;  // sets records_ and kernel_ from storage_
 
     std::unique_ptr<detail::FieldStorage> storage_;
-    // Copied out of storage_ by bind() so that an evaluation follows no pointer through it.
-    const void* faces_ = nullptr;
-    const void* normals_ = nullptr;
-    float midScale_ = 0.0f, skewScale_ = 0.0f;
-    std::uint32_t faceCount_ = 0;
-    Method method_ = Method::Flat;
-    Kernel kernel_;  // set by bind()
+    const void* records_ = nullptr;  // the method's per-face records, inside storage_
+    Kernel kernel_ = nullptr;
 };
 
 }  // namespace bsnormal

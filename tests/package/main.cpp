@@ -1,5 +1,6 @@
 // Builds a field through the package's target and checks one normal: the library links, its
-// headers are found, and glm comes along as its public dependency.
+// headers are found, glm comes along as its public dependency, and every exported entry point
+// (build, evaluation, the loader, the exception type) is reachable from a shared library too.
 #include <bsnormal/bsnormal.hpp>
 
 #include <cmath>
@@ -19,5 +20,16 @@ int main() {
         return 1;
     } catch (const bsnormal::Error&) {
     }
-    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f ? 0 : 1;
+    try {
+        bsnormal::loadMesh("no-such-file.obj");
+        return 1;
+    } catch (const bsnormal::Error&) {
+    }
+    std::vector<glm::vec3> batch(1);
+    const bsnormal::Hit hit{0, {0.25f, 0.25f}};
+    field.evaluateNormals({&hit, 1}, batch);
+    const bool sameBits = batch[0] == n;
+    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f && sameBits && bsnormal::toString(field.method()) == "BSpline"
+               ? 0
+               : 1;
 }

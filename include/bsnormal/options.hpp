@@ -1,0 +1,67 @@
+#pragma once
+// bsnormal's option types: what NormalField::build is asked to do, and one shading query.
+// Plain values with no behaviour, so that the library's internals can use them without the facade.
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <string_view>
+
+namespace bsnormal {
+
+/// How the normal inside a face is computed. Chosen at build time; the field stores only what
+/// the chosen method reads.
+enum class Method : std::uint8_t {
+    Flat,     ///< the face's geometric normal: faceted
+    Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
+    BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
+    PN,       ///< quadratic normals of curved PN triangles (Vlachos et al. 2001), a baseline
+};
+
+/// How computed vertex normals weight the normals of the faces around a vertex. Ignored when the
+/// mesh supplies normals.
+enum class VertexWeighting : std::uint8_t {
+    Uniform,  ///< plain average of the unit face normals (the seed paper's choice)
+    Area,     ///< weighted by face area
+    Angle,    ///< weighted by the face's corner angle at the vertex (Thurmer and Wuthrich 1998)
+};
+
+struct Options {
+    Method method = Method::BSpline;
+    /// Default chosen by measurement: docs/generated/results.md, "Choice of the default weighting".
+    VertexWeighting weighting = VertexWeighting::Angle;
+    /// An edge whose dihedral angle (the angle between its two face normals) exceeds this stays
+    /// hard: the faces on either side get separate vertex normals and nothing is smoothed across
+    /// it. In [0, 180]; 180 keeps every manifold, consistently wound edge smooth.
+    float creaseAngleDegrees = 180.0f;
+};
+
+/// One shading query for NormalField::evaluateNormals: the same arguments as evaluateNormal.
+struct Hit {
+    std::uint32_t face;      ///< index into MeshView::triangles, < faceCount()
+    glm::vec2 barycentric;   ///< (u, v): weights of the face's second and third vertex
+};
+
+/// The enumerator's name as written in C++ ("Flat", "Phong", "BSpline", "PN"); "?" for a value
+/// outside the enumeration.
+constexpr std::string_view toString(Method method) noexcept {
+    switch (method) {
+    case Method::Flat: return "Flat";
+    case Method::Phong: return "Phong";
+    case Method::BSpline: return "BSpline";
+    case Method::PN: return "PN";
+    }
+    return "?";
+}
+
+/// The enumerator's name as written in C++ ("Uniform", "Area", "Angle"); "?" outside it.
+constexpr std::string_view toString(VertexWeighting weighting) noexcept {
+    switch (weighting) {
+    case VertexWeighting::Uniform: return "Uniform";
+    case VertexWeighting::Area: return "Area";
+    case VertexWeighting::Angle: return "Angle";
+    }
+    return "?";
+}
+
+}  // namespace bsnormal

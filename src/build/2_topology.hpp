@@ -1,0 +1,38 @@
+#pragma once
+// Step 2: which half-edges of a triangle soup share an edge (corners and half-edges are numbered
+// as common/indices.hpp says).
+
+#include "common/indices.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace bsnormal::detail {
+
+struct EdgeTopology {
+    /// Per half-edge: its undirected edge, or kNone when both ends are the same vertex.
+    std::vector<std::uint32_t> edgeOfHalfEdge;
+    /// The half-edges of edge e are halfEdges[first[e]] .. halfEdges[first[e + 1] - 1], in
+    /// increasing order. One half-edge: a boundary; two: manifold; more: non-manifold.
+    std::vector<std::uint32_t> first;
+    std::vector<std::uint32_t> halfEdges;
+
+    std::size_t edgeCount() const { return first.size() - 1; }
+    std::span<const std::uint32_t> halfEdgesOf(std::uint32_t edge) const {
+        return {halfEdges.data() + first[edge], halfEdges.data() + first[edge + 1]};
+    }
+};
+
+/// Groups the half-edges by undirected edge with two counting-sort passes: O(V + F) time and
+/// memory, whatever the valences.
+EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount);
+
+/// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),
+/// kNone for a half-edge whose ends are one vertex. What lets a per-edge computation run once per
+/// edge after the topology is freed: 4 bytes per corner instead of the topology's 8 and more.
+std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology);
+
+}  // namespace bsnormal::detail

@@ -1,0 +1,35 @@
+#pragma once
+// Step 6: the B-spline edge detail of every face edge (docs/method.md, sections 3 to 5).
+
+#include "build/4_fans.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace bsnormal::detail {
+
+/// What one edge adds to the Phong blend of its face. For the edge from corner s to corner e of
+/// a face, with barycentric weights ls, le of those corners, the unnormalized normal gains
+///     ls * le * (mid + (le - ls) * skew).
+/// It vanishes on the face's other two edges, and both faces of a smooth edge get the same curve
+/// along it (their skews have opposite signs because they run the edge in opposite directions).
+/// Single precision: the records keep 16 and 8 bits of it (computed in double, stored in float to
+/// halve the largest temporary of a build).
+struct EdgeDetail {
+    glm::vec3 mid{0.0f};   ///< quadratic part: -(D_s + D_e) / 4
+    glm::vec3 skew{0.0f};  ///< cubic part: (D_s - D_e) / 12
+};
+
+/// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
+/// `normalsFromPositions`: the fans' normals were computed from the positions, so positions may
+/// correct them (the midpoint pull); supplied normals are reproduced as given. `firstHalfEdge`
+/// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two fans gets
+/// that one's detail, with the skew's sign for its direction, instead of computing it again.
+std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
+                                           std::span<const glm::uvec3> triangles, const Fans& fans,
+                                           const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
+                                           bool normalsFromPositions);
+
+}  // namespace bsnormal::detail

@@ -1,0 +1,141 @@
+#include "build/7_face_records.hpp"
+
+#include "build/pn_mid_edge.hpp"
+
+#include <bsnormal/error.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace bsnormal::detail {
+namespace {
+
+// A face is left on the fast path only if its blend provably keeps at least this component
+// along the face normal everywhere on it (and 1e-6 outside it).
+constexpr double kSafeMargin = 1e-3;
+// max of ls le |le - ls| over the triangle (at ls + le = 1, t = 1/2 +- 1/(2 sqrt 3)).
+const double kSkewWeightBound = 1.0 / (6.0 * std::sqrt(3.0));
+
+void copyFanNormals(FieldStorage& storage, const Fans& fans) {
+    if (fans.count() > PhongFace::kIndexMask)
+        throw Error("bsnormal: the mesh needs " + std::to_string(fans.count()) +
+                    " vertex normals; at most 2147483647 are supported");
+    storage.vertexNormals.reserve(fans.count());
+    for (const glm::dvec3& n : fans.normal) storage.vertexNormals.emplace_back(glm::vec3(n), 0.0f);
+}
+
+void setIndices(std::uint32_t out[3], const Fans& fans, std::size_t face) {
+    for (int k = 0; k < 3; ++k) out[k] = fans.fanOfCorner[3 * face + k];
+}
+
+// Marks the face for the clamping path: its flag, and its normal in the side table.
+void addClampNormal(FieldStorage& storage, std::size_t face, const FaceGeometry& geometry) {
+    storage.clampedFaces.push_back(static_cast<std::uint32_t>(face));
+    storage.clampedNormals.emplace_back(geometry.normal[face]);
+}
+void markClamped(FieldStorage& storage, PhongFace& record, std::size_t face, const FaceGeometry& geometry) {
+    record.normalIndex[0] |= PhongFace::kClampBit;
+    addClampNormal(storage, face, geometry);
+}
+void markClamped(FieldStorage& storage, std::uint8_t& flags, std::size_t face, const FaceGeometry& geometry) {
+    flags |= kClampFlag;
+    addClampNormal(storage, face, geometry);
+}
+
+double lowestVertexNormal(const FieldStorage& storage, const PhongFace& record, const glm::dvec3& ng) {
+    double lowest = 1.0;
+    for (int k = 0; k < 3; ++k)
+        lowest = std::min(lowest, glm::dot(glm::dvec3(glm::vec3(storage.vertexNormals[record.index(k)])), ng));
+    return lowest;
+}
+
+}  // namespace
+
+void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry) {
+    storage.faceNormals.reserve(geometry.normal.size());
+    for (const glm::dvec3& n : geometry.normal) storage.faceNormals.emplace_back(n);
+}
+
+void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry) {
+    copyFanNormals(storage, fans);
+    storage.phong.resize(storage.faceCount);
+    for (std::size_t f = 0; f < storage.faceCount; ++f) {
+        PhongFace& r = storage.phong[f];
+        setIndices(r.normalIndex, fans, f);
+        // A convex blend of the vertex normals stays above the face if each of them does.
+        if (lowestVertexNormal(storage, r, geometry.normal[f]) < kSafeMargin) markClamped(storage, r, f, geometry);
+    }
+}
+
+void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
+                    std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry) {
+    storage.pn.resize(storage.faceCount);
+    for (std::size_t f = 0; f < storage.faceCount; ++f) {
+        PNFace& r = storage.pn[f];
+        const glm::dvec3& ng = geometry.normal[f];
+        double lowest = 1.0;
+        for (int k = 0; k < 3; ++k) {
+            const int l = (k + 1) % 3;
+            const glm::dvec3& nk = fans.normal[fans.fanOfCorner[3 * f + k]];
+            const glm::dvec3 mid = pnMidEdgeNormal(glm::dvec3(positions[triangles[f][k]]), nk,
+                                                   glm::dvec3(positions[triangles[f][l]]),
+                                                   fans.normal[fans.fanOfCorner[3 * f + l]]);
+            glm::dvec3 stored;
+            for (int i = 0; i < 3; ++i) {
+                r.normal[k][i] = float(nk[i]);
+                r.mid[k][i] = static_cast<std::int16_t>(std::lround(std::clamp(mid[i], -1.0, 1.0) * double(kInt16Max)));
+                stored[i] = double(r.mid[k][i]) / double(kInt16Max);
+            }
+            lowest = std::min({lowest, glm::dot(nk, ng), glm::dot(stored, ng)});
+        }
+        // All six Bernstein coefficients are non-negative on the triangle.
+        r.flags = 0;
+        if (lowest < kSafeMargin) markClamped(storage, r.flags, f, geometry);
+    }
+}
+
+void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
+                         std::span<const EdgeDetail> details) {
+    double largestMid = 0.0, largestSkew = 0.0;
+    for (const EdgeDetail& d : details)
+        for (int i = 0; i < 3; ++i) {
+            largestMid = std::max(largestMid, std::abs(double(d.mid[i])));
+            largestSkew = std::max(largestSkew, std::abs(double(d.skew[i])));
+        }
+    storage.midScale = float(largestMid / double(kInt16Max));
+    storage.skewScale = float(largestSkew / double(kInt8Max));
+    auto quantize = [](double x, float scale, long limit) {
+        return scale > 0.0f ? std::clamp(std::lround(x / double(scale)), -limit, limit) : 0l;
+    };
+
+    storage.bspline.resize(storage.faceCount);
+    for (std::size_t f = 0; f < storage.faceCount; ++f) {
+        BSplineFace& r = storage.bspline[f];
+        const glm::dvec3& ng = geometry.normal[f];
+        // Lower bound of the blend's component along the face normal: the vertex normals'
+        // lowest, less the most each edge term can subtract (ls le <= 1/4).
+        double lowest = 1.0, loss = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3& n = fans.normal[fans.fanOfCorner[3 * f + k]];
+            const EdgeDetail& d = details[3 * f + k];
+            glm::dvec3 mid, skew, stored;
+            for (int i = 0; i < 3; ++i) {
+                r.normal[k][i] = float(n[i]);
+                stored[i] = double(r.normal[k][i]);
+                r.mid[k][i] = static_cast<std::int16_t>(quantize(d.mid[i], storage.midScale, long(kInt16Max)));
+                r.skew[k][i] = static_cast<std::int8_t>(quantize(d.skew[i], storage.skewScale, long(kInt8Max)));
+                mid[i] = double(r.mid[k][i]) * double(storage.midScale);
+                skew[i] = double(r.skew[k][i]) * double(storage.skewScale);
+            }
+            lowest = std::min(lowest, glm::dot(stored, ng));
+            loss += std::abs(glm::dot(mid, ng)) / 4.0 + kSkewWeightBound * std::abs(glm::dot(skew, ng));
+        }
+        r.flags = 0;
+        if (lowest - loss < kSafeMargin) markClamped(storage, r.flags, f, geometry);
+    }
+}
+
+}  // namespace bsnormal::detail

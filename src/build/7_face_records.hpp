@@ -1,0 +1,22 @@
+#pragma once
+// Step 7: the compact per-face records the evaluation reads (their layout: eval/records.hpp).
+
+#include "build/4_fans.hpp"
+#include "build/6_edge_details.hpp"
+#include "build/3_face_geometry.hpp"
+#include "eval/records.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+
+namespace bsnormal::detail {
+
+void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry);
+void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry);
+void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
+                    std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry);
+void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
+                         std::span<const EdgeDetail> details);
+
+}  // namespace bsnormal::detail

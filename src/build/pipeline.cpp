@@ -1,0 +1,59 @@
+#include "build/pipeline.hpp"
+
+#include "build/1_validate.hpp"
+#include "build/2_topology.hpp"
+#include "build/3_face_geometry.hpp"
+#include "build/4_fans.hpp"
+#include "build/5_vertex_normals.hpp"
+#include "build/6_edge_details.hpp"
+#include "build/7_face_records.hpp"
+
+#include <numbers>
+#include <vector>
+
+namespace bsnormal::detail {
+
+std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Options& options) {
+    validate(mesh, options);
+
+    auto storage = std::make_unique<FieldStorage>();
+    storage->method = options.method;
+    storage->faceCount = static_cast<std::uint32_t>(mesh.triangles.size());
+
+    EdgeTopology topology = buildEdgeTopology(mesh.triangles, mesh.positions.size());
+    // Degenerate faces borrow their neighbours' normals, found through the topology.
+    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles);
+    assignDegenerateNormals(geometry, mesh.triangles, topology);
+    if (options.method == Method::Flat) {
+        buildFlatRecords(*storage, geometry);
+        return storage;
+    }
+
+    const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
+    Fans fans = findFans(mesh.triangles, topology, geometry, crease);
+    // Everything after works on fans: the topology is freed before the largest temporaries. The
+    // B-spline's edge details keep what they need of it to compute each edge once, not per face.
+    const std::vector<std::uint32_t> firstHalfEdge =
+        options.method == Method::BSpline ? firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
+    topology = {};
+    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals);
+    switch (options.method) {
+    case Method::Phong:
+        buildPhongRecords(*storage, fans, geometry);
+        break;
+    case Method::PN:
+        buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry);
+        break;
+    case Method::BSpline: {
+        const std::vector<EdgeDetail> details = computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry,
+                                                                   firstHalfEdge, mesh.normals.empty());
+        buildBSplineRecords(*storage, fans, geometry, details);
+        break;
+    }
+    case Method::Flat:
+        break;
+    }
+    return storage;
+}
+
+}  // namespace bsnormal::detail

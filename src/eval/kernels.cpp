@@ -1,0 +1,305 @@
+// The kernels: each reads one face's record and returns its unit normal. Scalar and SSE2 forms
+// come from eval/blend.hpp; the AVX2 + FMA forms are here, with the batch loops and the choice.
+
+#include "eval/kernels.hpp"
+
+#include "eval/blend.hpp"
+
+#include <cassert>
+#include <bit>
+#include <cstring>
+
+#if BSNORMAL_SSE2 && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define BSNORMAL_AVX2 1
+#endif
+
+namespace bsnormal::detail {
+namespace {
+
+glm::vec3 emptyKernel(const void*, const FieldStorage*, std::uint32_t, glm::vec2) noexcept { return {0.0f, 0.0f, 1.0f}; }
+
+glm::vec3 flatKernel(const void* records, const FieldStorage* s, std::uint32_t face, glm::vec2) noexcept {
+    assert(face < s->faceCount);
+    (void)s;
+    return static_cast<const glm::vec3*>(records)[face];
+}
+
+// A kernel from a per-record evaluation: the one place where the untyped record array gets its type.
+template <class Record, glm::vec3 (*evaluate)(const Record&, const FieldStorage&, std::uint32_t, const Weights&)>
+glm::vec3 recordKernel(const void* records, const FieldStorage* s, std::uint32_t face, glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    return evaluate(static_cast<const Record*>(records)[face], *s, face, weightsOf(uv.x, uv.y));
+}
+
+// SSE2 where available; plain C++ (what runs where there is no SSE2; on x86-64 the reference the
+// tests compare with).
+constexpr Kernel phongKernel = &recordKernel<PhongFace, evaluatePhong>;
+constexpr Kernel pnKernel = &recordKernel<PNFace, evaluatePN>;
+constexpr Kernel bsplineKernel = &recordKernel<BSplineFace, evaluateBSpline>;
+constexpr Kernel phongKernelScalar = &recordKernel<PhongFace, evaluatePhongScalar>;
+constexpr Kernel pnKernelScalar = &recordKernel<PNFace, evaluatePNScalar>;
+constexpr Kernel bsplineKernelScalar = &recordKernel<BSplineFace, evaluateBSplineScalar>;
+
+#if BSNORMAL_AVX2
+// The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
+// multiply-adds). The target attribute stays on these functions: the SSE2 helpers of evaluate.hpp
+// they call are inlined into them (and re-encoded), and no function of external linkage is ever
+// compiled with AVX2, so nothing can leak these instructions to processors without them.
+#define BSNORMAL_TARGET __attribute__((target("avx2,fma")))
+
+BSNORMAL_TARGET inline __m128 int16x3Avx2(const std::int16_t* p) {
+    return _mm_cvtepi32_ps(_mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+}
+
+// The fourth byte read is the next triple's (or the flags): a junk lane.
+BSNORMAL_TARGET inline __m128 int8x3Avx2(const std::int8_t* p) {
+    return _mm_cvtepi32_ps(_mm_cvtepi8_epi32(_mm_loadu_si32(p)));
+}
+
+template <int lane>
+BSNORMAL_TARGET inline __m128 broadcastAvx2(__m128 v) {
+    return _mm_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+BSNORMAL_TARGET inline glm::vec3 normalizedAvx2(__m128 n) {
+    return toVec3(_mm_div_ps(n, _mm_sqrt_ps(_mm_dp_ps(n, n, 0x7f))));
+}
+
+// Kept out of line so that the fast path needs no stack frame.
+[[gnu::noinline, gnu::cold]] glm::vec3 clampedAvx2(float x, float y, float z, const FieldStorage& s,
+                                                   std::uint32_t face) noexcept {
+    return finishClamped({x, y, z}, s.clampNormal(face));
+}
+
+// The blend made a unit normal; faces flagged at build time take the clamping path.
+BSNORMAL_TARGET inline glm::vec3 finishAvx2(__m128 n, bool clamped, const FieldStorage& s, std::uint32_t face) noexcept {
+    if (clamped) [[unlikely]] {
+        const glm::vec3 v = toVec3(n);
+        return clampedAvx2(v.x, v.y, v.z, s, face);
+    }
+    return normalizedAvx2(n);
+}
+
+// The corner weights (a, b, c, 0) = (1 - u - v, u, v, 0) in one register, from (u, v) without a
+// trip through memory.
+BSNORMAL_TARGET inline __m128 cornerWeightsAvx2(glm::vec2 uv) {
+    const __m128 bc = _mm_castsi128_ps(_mm_cvtsi64_si128(std::bit_cast<long long>(uv)));  // (b, c, 0, 0)
+    const __m128 a = _mm_sub_ss(_mm_sub_ss(_mm_set_ss(1.0f), bc), _mm_movehdup_ps(bc));    // (a, ., ., .)
+    return _mm_move_ss(_mm_shuffle_ps(bc, bc, _MM_SHUFFLE(3, 1, 0, 3)), a);               // (a, b, c, 0)
+}
+
+BSNORMAL_TARGET glm::vec3 bsplineKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                            glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    const BSplineFace& r = static_cast<const BSplineFace*>(records)[face];
+    // Edge weights for edges (0-1, 1-2, 2-0) at once: products (ab, bc, ca) and differences
+    // (b - a, c - b, a - c) of the corner weights and their rotation (b, c, a).
+    const __m128 w = cornerWeightsAvx2(uv);
+    const __m128 next = _mm_permute_ps(w, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 products = _mm_mul_ps(w, next);
+    const __m128 mids = _mm_mul_ps(products, _mm_set1_ps(s->midScale));
+    const __m128 skews = _mm_mul_ps(_mm_mul_ps(products, _mm_sub_ps(next, w)), _mm_set1_ps(s->skewScale));
+    __m128 n0, n1, n2;
+    loadRecordNormals(r.normal, n0, n1, n2);
+    // Three independent sums (Phong, quadratic, cubic): a chain of nine dependent FMAs would make
+    // the kernel latency-bound.
+    __m128 phong = _mm_mul_ps(broadcastAvx2<0>(w), n0);
+    __m128 quadratic = _mm_mul_ps(broadcastAvx2<0>(mids), int16x3Avx2(r.mid[0]));
+    __m128 cubic = _mm_mul_ps(broadcastAvx2<0>(skews), int8x3Avx2(r.skew[0]));
+    phong = _mm_fmadd_ps(broadcastAvx2<1>(w), n1, phong);
+    quadratic = _mm_fmadd_ps(broadcastAvx2<1>(mids), int16x3Avx2(r.mid[1]), quadratic);
+    cubic = _mm_fmadd_ps(broadcastAvx2<1>(skews), int8x3Avx2(r.skew[1]), cubic);
+    phong = _mm_fmadd_ps(broadcastAvx2<2>(w), n2, phong);
+    quadratic = _mm_fmadd_ps(broadcastAvx2<2>(mids), int16x3Avx2(r.mid[2]), quadratic);
+    cubic = _mm_fmadd_ps(broadcastAvx2<2>(skews), int8x3Avx2(r.skew[2]), cubic);
+    const __m128 n = _mm_add_ps(phong, _mm_add_ps(quadratic, cubic));
+    return finishAvx2(n, r.clamped(), *s, face);
+}
+
+BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                       glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    const PNFace& r = static_cast<const PNFace*>(records)[face];
+    const float b = uv.x, c = uv.y, a = 1.0f - b - c;
+    const float m = 2.0f / kInt16Max;
+    __m128 n0, n1, n2;
+    loadRecordNormals(r.normal, n0, n1, n2);
+    __m128 n = _mm_mul_ps(_mm_set1_ps(a * a), n0);
+    n = _mm_fmadd_ps(_mm_set1_ps(b * b), n1, n);
+    n = _mm_fmadd_ps(_mm_set1_ps(c * c), n2, n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * a * b), int16x3Avx2(r.mid[0]), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * b * c), int16x3Avx2(r.mid[1]), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(m * c * a), int16x3Avx2(r.mid[2]), n);
+    return finishAvx2(n, r.clamped(), *s, face);
+}
+
+BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                          glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    const PhongFace& r = static_cast<const PhongFace*>(records)[face];
+    const glm::vec4* normals = s->vertexNormals.data();
+    const float b = uv.x, c = uv.y, a = 1.0f - b - c;
+    __m128 n = _mm_mul_ps(_mm_set1_ps(a), _mm_loadu_ps(&normals[r.index(0)].x));
+    n = _mm_fmadd_ps(_mm_set1_ps(b), _mm_loadu_ps(&normals[r.index(1)].x), n);
+    n = _mm_fmadd_ps(_mm_set1_ps(c), _mm_loadu_ps(&normals[r.index(2)].x), n);
+    return finishAvx2(n, r.clamped(), *s, face);
+}
+
+// How far ahead evaluateMany prefetches the records of scattered hits.
+constexpr std::size_t kPrefetchDistance = 8;
+
+// Two records' three float normals, one hit per 128-bit half (see loadRecordNormals).
+BSNORMAL_TARGET inline void loadRecordNormalsPair(const float (&a)[3][3], const float (&b)[3][3], __m256& n0,
+                                                  __m256& n1, __m256& n2) {
+    const float *p = &a[0][0], *q = &b[0][0];
+    n0 = _mm256_set_m128(_mm_loadu_ps(q), _mm_loadu_ps(p));
+    n1 = _mm256_set_m128(_mm_loadu_ps(q + 3), _mm_loadu_ps(p + 3));
+    const __m256i high = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q + 5)),
+                                          _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 5)));
+    n2 = _mm256_castsi256_ps(_mm256_srli_si256(high, 4));
+}
+
+BSNORMAL_TARGET inline __m256 int16x3Pair(const std::int16_t* p, const std::int16_t* q) {
+    return _mm256_cvtepi32_ps(_mm256_set_m128i(_mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))),
+                                               _mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)))));
+}
+
+BSNORMAL_TARGET inline __m256 int8x3Pair(const std::int8_t* p, const std::int8_t* q) {
+    return _mm256_cvtepi32_ps(_mm256_set_m128i(_mm_cvtepi8_epi32(_mm_loadu_si32(q)), _mm_cvtepi8_epi32(_mm_loadu_si32(p))));
+}
+
+// cornerWeightsAvx2 for two hits: (a, b, c, 0) per half.
+BSNORMAL_TARGET inline __m256 cornerWeightsPair(glm::vec2 first, glm::vec2 second) {
+    const __m256 bc = _mm256_castsi256_ps(_mm256_set_m128i(_mm_cvtsi64_si128(std::bit_cast<long long>(second)),
+                                                           _mm_cvtsi64_si128(std::bit_cast<long long>(first))));
+    const __m256 a = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), bc), _mm256_movehdup_ps(bc));  // lane 0
+    return _mm256_blend_ps(_mm256_permute_ps(bc, _MM_SHUFFLE(3, 1, 0, 3)), a, 0x11);
+}
+
+template <int lane>
+BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
+    return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
+    out[0] = toVec3(_mm256_castps256_ps128(v));
+    out[1] = toVec3(_mm256_extractf128_ps(v, 1));
+}
+
+// bsplineKernelAvx2 for two hits at once, one per 128-bit half: the same operations per lane,
+// hence the same bits, in about half the instructions per hit. `anyClamped`: whether the field
+// has faces on the clamping path at all (most have none, and skip the test).
+template <bool anyClamped>
+BSNORMAL_TARGET void bsplineManyAvx2(const FieldStorage& field, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const BSplineFace* records = field.bspline.data();
+    const __m256 midScale = _mm256_set1_ps(field.midScale), skewScale = _mm256_set1_ps(field.skewScale);
+    std::size_t i = 0;
+    for (; i + 1 < hits.size(); i += 2) {
+        if (i + kPrefetchDistance + 1 < hits.size()) {
+            _mm_prefetch(reinterpret_cast<const char*>(records + hits[i + kPrefetchDistance].face), _MM_HINT_T0);
+            _mm_prefetch(reinterpret_cast<const char*>(records + hits[i + kPrefetchDistance + 1].face), _MM_HINT_T0);
+        }
+        const BSplineFace& r = records[hits[i].face];
+        const BSplineFace& s = records[hits[i + 1].face];
+        if (anyClamped && ((r.flags | s.flags) & kClampFlag)) [[unlikely]] {
+            out[i] = bsplineKernelAvx2(records, &field, hits[i].face, hits[i].barycentric);
+            out[i + 1] = bsplineKernelAvx2(records, &field, hits[i + 1].face, hits[i + 1].barycentric);
+            continue;
+        }
+        const __m256 w = cornerWeightsPair(hits[i].barycentric, hits[i + 1].barycentric);
+        const __m256 next = _mm256_permute_ps(w, _MM_SHUFFLE(3, 0, 2, 1));
+        const __m256 products = _mm256_mul_ps(w, next);
+        const __m256 mids = _mm256_mul_ps(products, midScale);
+        const __m256 skews = _mm256_mul_ps(_mm256_mul_ps(products, _mm256_sub_ps(next, w)), skewScale);
+        __m256 n0, n1, n2;
+        loadRecordNormalsPair(r.normal, s.normal, n0, n1, n2);
+        __m256 phong = _mm256_mul_ps(broadcastPair<0>(w), n0);
+        __m256 quadratic = _mm256_mul_ps(broadcastPair<0>(mids), int16x3Pair(r.mid[0], s.mid[0]));
+        __m256 cubic = _mm256_mul_ps(broadcastPair<0>(skews), int8x3Pair(r.skew[0], s.skew[0]));
+        phong = _mm256_fmadd_ps(broadcastPair<1>(w), n1, phong);
+        quadratic = _mm256_fmadd_ps(broadcastPair<1>(mids), int16x3Pair(r.mid[1], s.mid[1]), quadratic);
+        cubic = _mm256_fmadd_ps(broadcastPair<1>(skews), int8x3Pair(r.skew[1], s.skew[1]), cubic);
+        phong = _mm256_fmadd_ps(broadcastPair<2>(w), n2, phong);
+        quadratic = _mm256_fmadd_ps(broadcastPair<2>(mids), int16x3Pair(r.mid[2], s.mid[2]), quadratic);
+        cubic = _mm256_fmadd_ps(broadcastPair<2>(skews), int8x3Pair(r.skew[2], s.skew[2]), cubic);
+        const __m256 n = _mm256_add_ps(phong, _mm256_add_ps(quadratic, cubic));
+        storePair(_mm256_div_ps(n, _mm256_sqrt_ps(_mm256_dp_ps(n, n, 0x7f))), out + i);
+    }
+    if (i < hits.size()) out[i] = bsplineKernelAvx2(records, &field, hits[i].face, hits[i].barycentric);
+}
+
+BSNORMAL_TARGET void pnManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const PNFace* records = s.pn.data();
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        if (i + kPrefetchDistance < hits.size())
+            _mm_prefetch(reinterpret_cast<const char*>(records + hits[i + kPrefetchDistance].face), _MM_HINT_T0);
+        out[i] = pnKernelAvx2(records, &s, hits[i].face, hits[i].barycentric);
+    }
+}
+
+BSNORMAL_TARGET void phongManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        out[i] = phongKernelAvx2(s.phong.data(), &s, hits[i].face, hits[i].barycentric);
+}
+
+bool hasAvx2() noexcept {
+    static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return has;
+}
+#endif
+
+}  // namespace
+
+InstructionSet bestInstructionSet() noexcept {
+#if BSNORMAL_AVX2
+    if (hasAvx2()) return InstructionSet::Avx2;
+#endif
+#if BSNORMAL_SSE2
+    return InstructionSet::Sse2;
+#else
+    return InstructionSet::Scalar;
+#endif
+}
+
+Kernel selectKernel(const FieldStorage* storage, InstructionSet isa) noexcept {
+    if (!storage) return &emptyKernel;
+    const Method method = storage->method;
+    if (method == Method::Flat) return &flatKernel;
+#if BSNORMAL_AVX2
+    if (isa == InstructionSet::Avx2)
+        return method == Method::Phong ? &phongKernelAvx2 : method == Method::PN ? &pnKernelAvx2 : &bsplineKernelAvx2;
+#endif
+    if (isa == InstructionSet::Scalar)
+        return method == Method::Phong ? phongKernelScalar : method == Method::PN ? pnKernelScalar : bsplineKernelScalar;
+    return method == Method::Phong ? phongKernel : method == Method::PN ? pnKernel : bsplineKernel;
+}
+
+void evaluateMany(const FieldStorage& s, std::span<const Hit> hits, std::span<glm::vec3> normals,
+                  InstructionSet isa) noexcept {
+    assert(hits.size() == normals.size());
+#if BSNORMAL_AVX2
+    if (isa == InstructionSet::Avx2) {
+        if (s.method == Method::BSpline)
+            return s.clampedFaces.empty() ? bsplineManyAvx2<false>(s, hits, normals.data())
+                                          : bsplineManyAvx2<true>(s, hits, normals.data());
+        if (s.method == Method::PN) return pnManyAvx2(s, hits, normals.data());
+        if (s.method == Method::Phong) return phongManyAvx2(s, hits, normals.data());
+    }
+#endif
+    // The per-hit kernels, called through one pointer chosen here.
+    const Kernel kernel = selectKernel(&s, isa);
+    const void* records = s.records();
+    for (std::size_t i = 0; i < hits.size(); ++i) normals[i] = kernel(records, &s, hits[i].face, hits[i].barycentric);
+}
+
+const char* toString(InstructionSet isa) noexcept {
+    switch (isa) {
+    case InstructionSet::Avx2: return "avx2+fma";
+    case InstructionSet::Sse2: return "sse2";
+    case InstructionSet::Scalar: return "scalar";
+    }
+    return "?";
+}
+
+}  // namespace bsnormal::detail

@@ -1,0 +1,128 @@
+#pragma once
+// The one definition of what a NormalField keeps: the per-face records of each method, how their
+// fields are encoded, and how they are decoded. The build writes them (build/7_face_records.cpp);
+// the kernels (eval/blend.hpp, eval/kernels.cpp) and NormalField::vertexNormal read them.
+//
+// Only the chosen method's arrays are filled. What one evaluation reads: Flat, PN and BSpline one
+// record (PN and BSpline: one 64-byte cache line), Phong a record and three vertex normals.
+
+#include <bsnormal/options.hpp>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+#include <vector>
+
+namespace bsnormal::detail {
+
+/// Full scale of the snorm16 encoding of unit vectors (PN's mid-edge normals) and of BSpline's
+/// int16 mid vectors: value = stored / 32767 (times the field's mid scale for BSpline).
+inline constexpr float kInt16Max = 32767.0f;
+/// Full scale of BSpline's int8 skew vectors: value = stored * skew scale, |stored| <= 127.
+inline constexpr float kInt8Max = 127.0f;
+
+/// Phong: the indices of the face's three vertex normals in FieldStorage::vertexNormals (12
+/// bytes). The first index carries kClampBit when the face takes the clamping path.
+struct PhongFace {
+    std::uint32_t normalIndex[3];
+
+    static constexpr std::uint32_t kClampBit = 0x80000000u;
+    static constexpr std::uint32_t kIndexMask = 0x7fffffffu;  ///< also the most vertex normals a field may have
+
+    std::uint32_t index(int corner) const { return normalIndex[corner] & kIndexMask; }
+    bool clamped() const { return (normalIndex[0] & kClampBit) != 0; }
+};
+
+/// Set in `flags` of a self-contained record (PN, BSpline) that takes the clamping path.
+inline constexpr std::uint8_t kClampFlag = 1;
+
+/// PN, one cache line: the three vertex normals, the unit mid-edge normals n_01, n_12, n_20 as
+/// snorm16 (xyz each) and flags.
+struct alignas(64) PNFace {
+    float normal[3][3];
+    std::int16_t mid[3][3];
+    std::uint8_t padding[9];
+    std::uint8_t flags;
+
+    glm::vec3 vertexNormal(int corner) const { return {normal[corner][0], normal[corner][1], normal[corner][2]}; }
+    bool clamped() const { return (flags & kClampFlag) != 0; }
+};
+static_assert(sizeof(PNFace) == 64);
+
+/// BSpline, one cache line: the three vertex normals (float), then for edge k (corner k to
+/// corner k + 1) its quadratic part mid_k as int16 in units of the field's mid scale and its
+/// cubic part skew_k as int8 in units of the skew scale, then flags. One scale of each per mesh
+/// keeps the two faces of an edge bit-identical along it (the skew only changes sign, which
+/// rounding preserves). The skew is zero for quadratic fields, so its 8 bits cost nothing there.
+/// The SIMD kernels rely on this layout: the skews are bytes 54..62, the flags byte 63.
+struct alignas(64) BSplineFace {
+    float normal[3][3];
+    std::int16_t mid[3][3];
+    std::int8_t skew[3][3];
+    std::uint8_t flags;
+
+    glm::vec3 vertexNormal(int corner) const { return {normal[corner][0], normal[corner][1], normal[corner][2]}; }
+    bool clamped() const { return (flags & kClampFlag) != 0; }
+};
+static_assert(sizeof(BSplineFace) == 64);
+
+struct FieldStorage {
+    Method method = Method::Flat;
+    std::uint32_t faceCount = 0;
+    std::vector<glm::vec3> faceNormals;    ///< Flat: per face, unit
+    std::vector<glm::vec4> vertexNormals;  ///< Phong: per smooth fan, unit, w = 0
+    std::vector<PhongFace> phong;
+    std::vector<PNFace> pn;
+    std::vector<BSplineFace> bspline;
+    float midScale = 0.0f;   ///< BSpline: value of one unit of BSplineFace::mid
+    float skewScale = 0.0f;  ///< BSpline: value of one unit of BSplineFace::skew
+    /// Faces on the clamping path (PhongFace::kClampBit, kClampFlag), sorted, and their geometric
+    /// normals.
+    std::vector<std::uint32_t> clampedFaces;
+    std::vector<glm::vec3> clampedNormals;
+
+    /// The method's per-face array, which the kernels index by face.
+    const void* records() const {
+        switch (method) {
+        case Method::Flat: return faceNormals.data();
+        case Method::Phong: return phong.data();
+        case Method::PN: return pn.data();
+        case Method::BSpline: return bspline.data();
+        }
+        return nullptr;
+    }
+
+    /// The unit vertex normal at `corner` of `face`; the face normal for Flat.
+    glm::vec3 vertexNormal(std::uint32_t face, int corner) const {
+        switch (method) {
+        case Method::Flat: return faceNormals[face];
+        case Method::Phong: return glm::vec3(vertexNormals[phong[face].index(corner)]);
+        case Method::PN: return pn[face].vertexNormal(corner);
+        case Method::BSpline: return bspline[face].vertexNormal(corner);
+        }
+        return {0.0f, 0.0f, 1.0f};
+    }
+
+    /// The geometric normal of a face on the clamping path.
+    const glm::vec3& clampNormal(std::uint32_t face) const {
+        const auto at = std::lower_bound(clampedFaces.begin(), clampedFaces.end(), face);
+        assert(at != clampedFaces.end() && *at == face);
+        return clampedNormals[std::size_t(at - clampedFaces.begin())];
+    }
+
+    std::size_t memoryBytes() const {
+        return heapBytes(faceNormals) + heapBytes(vertexNormals) + heapBytes(phong) + heapBytes(pn) +
+               heapBytes(bspline) + heapBytes(clampedFaces) + heapBytes(clampedNormals);
+    }
+
+private:
+    template <class T>
+    static std::size_t heapBytes(const std::vector<T>& v) {
+        return v.capacity() * sizeof(T);
+    }
+};
+
+}  // namespace bsnormal::detail

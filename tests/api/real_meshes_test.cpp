@@ -1,0 +1,159 @@
+// Real third-party meshes (data/meshes), broken ones included: each loads with the
+// counts SOURCES.md gives, and the broken ones build with every method and evaluate finite unit
+// normals everywhere.
+
+#include "mesh_files.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+using namespace bsnormal;
+
+namespace {
+
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+
+struct Counts {
+    std::size_t vertices, triangles;
+};
+
+// The V and T columns of SOURCES.md's table, by file name.
+std::map<std::string, Counts> sourceCounts() {
+    std::ifstream in(test::meshDir() / "SOURCES.md");
+    REQUIRE(in);
+    std::map<std::string, Counts> counts;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("| ", 0) != 0 || line.find(".obj |") == std::string::npos) continue;
+        std::vector<std::string> cells;
+        std::stringstream row(line.substr(1));
+        for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+        REQUIRE(cells.size() >= 5);
+        const auto trim = [](const std::string& s) {
+            return s.substr(s.find_first_not_of(' '), s.find_last_not_of(' ') - s.find_first_not_of(' ') + 1);
+        };
+        counts[trim(cells[0])] = {std::stoul(cells[3]), std::stoul(cells[4])};
+    }
+    return counts;
+}
+
+// Every method, on the file's normals and on computed ones, at a grid of points of every face
+// (vertices and edges included): finite unit normals, evaluateNormals bit for bit the same.
+void checkEveryMethod(const Mesh& mesh) {
+    const std::vector<glm::vec2> grid = test::closedTriangleGrid(4);
+    std::vector<MeshView> views = {mesh.viewWithoutNormals()};
+    if (!mesh.normals.empty()) views.push_back(mesh.view());
+    for (const MeshView& view : views)
+        for (const Method method : kMethods)
+            for (const float crease : {180.0f, 45.0f}) {
+                const auto field = NormalField::build(view, {method, VertexWeighting::Angle, crease});
+                REQUIRE(field.faceCount() == mesh.triangles.size());
+                std::vector<Hit> hits;
+                for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+                    for (const glm::vec2 at : grid) hits.push_back({f, at});
+                std::vector<glm::vec3> batch(hits.size());
+                field.evaluateNormals(hits, batch);
+                std::size_t bad = 0, different = 0;
+                for (std::size_t i = 0; i < hits.size(); ++i) {
+                    const glm::vec3 n = field.evaluateNormal(hits[i].face, hits[i].barycentric);
+                    bad += !test::isUnit(n);
+                    different += n != batch[i];
+                }
+                INFO("method " << int(method) << ", crease " << crease << ", file normals " << !view.normals.empty());
+                CHECK(bad == 0);
+                CHECK(different == 0);
+            }
+}
+
+// The mesh with the vertices at identical positions merged (a plain map: the test's own way).
+Mesh mergedByPosition(const Mesh& mesh) {
+    std::map<std::array<float, 3>, std::uint32_t> first;
+    std::vector<std::uint32_t> index(mesh.positions.size());
+    Mesh merged;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const glm::vec3& p = mesh.positions[v];
+        const auto [at, added] = first.try_emplace({p.x, p.y, p.z}, std::uint32_t(merged.positions.size()));
+        if (added) merged.positions.push_back(p);
+        index[v] = at->second;
+    }
+    for (const glm::uvec3& t : mesh.triangles) merged.triangles.push_back({index[t.x], index[t.y], index[t.z]});
+    return merged;
+}
+
+}  // namespace
+
+TEST_CASE("Real meshes: every mesh in the folder loads with the counts SOURCES.md gives", "[real]") {
+    const auto counts = sourceCounts();
+    REQUIRE(counts.size() == 12);
+    std::size_t loaded = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(test::meshDir())) {
+        if (entry.path().extension() != ".obj") continue;
+        const std::string name = entry.path().filename().string();
+        INFO(name);
+        REQUIRE(counts.count(name) == 1);
+        const Mesh mesh = loadMesh(entry.path());
+        CHECK(mesh.triangles.size() == counts.at(name).triangles);
+        // With corner normals, vertices are (position, normal) pairs; without, the file's own.
+        if (mesh.normals.empty())
+            CHECK(mesh.positions.size() == counts.at(name).vertices);
+        else
+            CHECK(mesh.positions.size() >= counts.at(name).vertices);
+        const auto field = NormalField::build(mesh.view());
+        CHECK(test::isUnit(field.evaluateNormal(0, {0.25f, 0.25f})));
+        ++loaded;
+    }
+    CHECK(loaded == counts.size());
+}
+
+TEST_CASE("Real meshes: dolphins (back-to-back duplicates, non-manifold) builds with every method", "[real]") {
+    const Mesh mesh = loadMesh(test::meshDir() / "dolphins.obj");
+    CHECK(mesh.positions.size() == 855);
+    CHECK(mesh.triangles.size() == 1692);
+    const auto edges = test::countEdges(mesh);
+    CHECK(edges.nonManifold == 3);
+    CHECK(edges.boundary == 18);
+    checkEveryMethod(mesh);
+}
+
+TEST_CASE("Real meshes: beetle (non-manifold edges, slivers, vn) builds with every method", "[real]") {
+    const Mesh mesh = loadMesh(test::meshDir() / "beetle.obj");
+    CHECK(mesh.triangles.size() == 2053);
+    REQUIRE(mesh.normals.size() == mesh.positions.size());
+    // Vertices with two normals were split; merged back by position, the file's defects are all
+    // there: nothing was repaired or lost.
+    const Mesh merged = mergedByPosition(mesh);
+    CHECK(merged.positions.size() == 1148);
+    const auto edges = test::countEdges(merged);
+    CHECK(edges.nonManifold == 47);
+    CHECK(edges.boundary == 296);
+    checkEveryMethod(mesh);
+}
+
+TEST_CASE("Real meshes: teapot (unwelded seams) builds with every method, welded or not", "[real]") {
+    const Mesh stored = loadMesh(test::meshDir() / "teapot.obj");
+    CHECK(test::countEdges(stored).boundary == 1036);
+    checkEveryMethod(stored);
+    const Mesh welded = loadMesh(test::meshDir() / "teapot.obj", {1e-5f});
+    CHECK(test::countEdges(welded).boundary == 160);
+    checkEveryMethod(welded);
+}
+
+TEST_CASE("Real meshes: suzanne (coincident vertices, quads, vn) builds with every method", "[real]") {
+    const Mesh mesh = loadMesh(test::suzanne());
+    CHECK(mesh.triangles.size() == 968);
+    CHECK(test::countEdges(mesh).boundary == 42);
+    checkEveryMethod(mesh);
+}
+
+TEST_CASE("Real meshes: nefertiti (CRLF, open base, vn) builds with every method", "[real]") {
+    const Mesh mesh = loadMesh(test::meshDir() / "nefertiti.obj");
+    CHECK(mesh.positions.size() == 299);
+    CHECK(mesh.normals.size() == 299);
+    CHECK(mesh.triangles.size() == 562);
+    CHECK(test::countEdges(mesh).boundary == 34);
+    checkEveryMethod(mesh);
+}

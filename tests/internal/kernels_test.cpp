@@ -1,0 +1,80 @@
+// The evaluation kernels for each instruction set compute the same normals, on ordinary faces
+// and on faces that take the clamping path.
+
+#include "build/pipeline.hpp"
+#include "eval/kernels.hpp"
+#include "eval/records.hpp"
+#include "surfaces.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace bsnormal;
+using bsnormal::detail::InstructionSet;
+using bsnormal::detail::bestInstructionSet;
+using bsnormal::detail::selectKernel;
+
+namespace {
+
+std::vector<InstructionSet> available() {
+    std::vector<InstructionSet> sets = {InstructionSet::Scalar};
+    if (bestInstructionSet() != InstructionSet::Scalar) sets.push_back(InstructionSet::Sse2);
+    if (bestInstructionSet() == InstructionSet::Avx2) sets.push_back(InstructionSet::Avx2);
+    return sets;
+}
+
+}  // namespace
+
+TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") {
+    INFO("best instruction set here: " << detail::toString(bestInstructionSet()));
+    suite::Surface sphere = suite::uvSphere(16, 8);
+    // A flipped face with supplied normals sends its blend below the face: the clamping path.
+    std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+    for (const Mesh& mesh : {sphere.mesh, suite::torus(24, 8).mesh})
+        for (Method method : {Method::Phong, Method::PN, Method::BSpline})
+            for (bool supplied : {true, false}) {
+                const auto field =
+                    detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
+                const void* records = field->records();
+                const auto reference = selectKernel(field.get(), InstructionSet::Scalar);
+                for (InstructionSet isa : available()) {
+                    INFO("method " << toString(method) << ", " << detail::toString(isa) << (supplied ? ", supplied" : ""));
+                    const auto kernel = selectKernel(field.get(), isa);
+                    double worst = 0.0;
+                    for (std::uint32_t f = 0; f < field->faceCount; ++f)
+                        for (int i = 0; i < 16; ++i) {
+                            float u = unit(rng), v = unit(rng);
+                            if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+                            u = std::max(u, 0.0f), v = std::max(v, 0.0f);
+                            worst = std::max(worst, test::degreesBetween(kernel(records, field.get(), f, {u, v}),
+                                                                         reference(records, field.get(), f, {u, v})));
+                        }
+                    // Different operation order (FMA, shuffles) moves the last bits; the clamping
+                    // path's projection onto the face plane amplifies that near grazing.
+                    CHECK(worst <= 1e-3);
+                }
+            }
+}
+
+TEST_CASE("Kernels: the field evaluates with the best instruction set", "[kernels]") {
+    const Mesh mesh = suite::torus(24, 8).mesh;
+    const auto field = NormalField::build(mesh.view(), {Method::BSpline});
+    const auto storage = detail::buildFieldStorage(mesh.view(), {Method::BSpline});  // the same, deterministically
+    const auto best = selectKernel(storage.get());
+    for (std::uint32_t f = 0; f < field.faceCount(); f += 7)
+        CHECK(field.evaluateNormal(f, {0.2f, 0.3f}) == best(storage->records(), storage.get(), f, {0.2f, 0.3f}));
+}
+
+TEST_CASE("Records: each method keeps only what it reads", "[kernels][memory]") {
+    const Mesh mesh = suite::torus(48, 12).mesh;  // closed: one fan per vertex, nothing clamped
+    const double faces = double(mesh.triangles.size()), fans = double(mesh.positions.size());
+    auto perFace = [&](Method m) { return double(NormalField::build(mesh.viewWithoutNormals(), {m}).memoryBytes()) / faces; };
+    CHECK(perFace(Method::Flat) == 12.0);                      // a face normal
+    CHECK(perFace(Method::Phong) == 12.0 + 16.0 * fans / faces);  // three indices, and the normals
+    CHECK(perFace(Method::PN) == 64.0);                        // one cache line, self-contained
+    CHECK(perFace(Method::BSpline) == 64.0);
+}

@@ -1,0 +1,33 @@
+# Measuring tools, not installed. Each library here is linked beside the form of bsnormal its
+# program uses (the static or shared library, or the internal tests' objects).
+
+# The analytic suite: test surfaces with exact normals, the metrics, hit samplers (GLM only).
+add_library(bsnormal_suite STATIC suite/surfaces.cpp suite/metrics.cpp)
+target_include_directories(bsnormal_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/suite)
+target_link_libraries(bsnormal_suite PUBLIC bsnormal_headers)
+
+# The subdivision baseline (OpenMesh's Loop): for bsn-report and bsn-render.
+if(BSNORMAL_WITH_TOOLS OR BSNORMAL_WITH_RENDER)
+    add_library(bsnormal_loop STATIC loop/loop_subdivision.cpp)
+    target_include_directories(bsnormal_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loop)
+    target_link_libraries(bsnormal_loop PUBLIC bsnormal_headers PRIVATE OpenMeshCore)
+endif()
+
+if(BSNORMAL_WITH_TOOLS)
+    # The report's measuring tool (scripts/report.sh runs it); reads which kernels run from src/.
+    add_executable(bsn-report report/main.cpp)
+    target_include_directories(bsn-report PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(bsn-report PRIVATE bsnormal_suite bsnormal_loop bsnormal::bsnormal)
+endif()
+
+if(BSNORMAL_WITH_TESTS)
+    # The tools' own tests: the truth, the metrics, the samplers and the Loop baseline.
+    add_executable(bsnormal_tools_tests ${PROJECT_SOURCE_DIR}/tests/support/main.cpp tests/suite_test.cpp)
+    target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
+    if(TARGET bsnormal_loop)
+        target_sources(bsnormal_tools_tests PRIVATE tests/loop_subdivision_test.cpp)
+        target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_loop)
+    endif()
+    include(Catch)
+    catch_discover_tests(bsnormal_tools_tests TEST_PREFIX "tools.")
+endif()
