@@ -52,6 +52,8 @@ set(BSNORMAL_SOURCES
     src/build/7_face_records.cpp
     src/eval/kernels.cpp
     src/io/load_mesh.cpp
+    src/io/messages.cpp
+    src/io/weld.cpp
     src/io/read_obj.cpp
     src/io/read_ply.cpp
     src/io/read_off.cpp

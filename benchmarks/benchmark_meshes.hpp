@@ -6,20 +6,20 @@
 #include <glm/vec2.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace bsnormal::bench {
 
-/// The methods the benchmarks time, with the names their runs carry: "BM_Evaluate/BSpline/...",
-/// "BM_Build/PN/...". scripts/report.py finds the runs by these names, so they are written here
-/// once, not derived from the enum's values (whose order would then be a silent contract with the
-/// script). The library may grow a name function; these names must stay as they are regardless.
-struct NamedMethod {
-    const char* name;
-    Method method;
-};
-inline constexpr NamedMethod kMethods[] = {
-    {"Flat", Method::Flat}, {"Phong", Method::Phong}, {"BSpline", Method::BSpline}, {"PN", Method::PN}};
+/// The methods the benchmarks time. Their runs carry the enumerator's name, toString(method):
+/// "BM_Evaluate/BSpline/...", "BM_Build/PN/..."; scripts/report.py finds the runs by these names,
+/// never by the enum's values (whose order would then be a silent contract with the script).
+inline constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+
+/// "prefix/Name" for a method's runs.
+inline std::string runName(const char* prefix, Method method) {
+    return std::string(prefix) + "/" + std::string(toString(method));
+}
 
 /// A torus with about `faces` triangles (an s x s/2 grid: R = 1, r = 0.35), cached.
 const Mesh& torusWithFaces(std::size_t faces);

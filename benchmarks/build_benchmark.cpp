@@ -26,10 +26,10 @@ void BM_Build(benchmark::State& state, Method method) {
         benchmark::Counter(double(state.iterations()) * faces, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// Run names: "BM_Build/BSpline/faces:1000" (kMethods names the methods).
+// Run names: "BM_Build/BSpline/faces:1000" (runName).
 [[maybe_unused]] const bool registered = [] {
-    for (const NamedMethod& m : kMethods)
-        benchmark::RegisterBenchmark((std::string("BM_Build/") + m.name).c_str(), BM_Build, m.method)
+    for (Method m : kMethods)
+        benchmark::RegisterBenchmark(runName("BM_Build", m).c_str(), BM_Build, m)
             ->ArgNames({"faces"})
             ->ArgsProduct({{1000, 10000, 100000, 1000000, 4000000}})
             ->Unit(benchmark::kMillisecond);

@@ -91,7 +91,7 @@ void BM_InlinePhong(benchmark::State& state) {
     report(state, hits.size());
 }
 
-// Run names: "BM_Evaluate/BSpline/coherent:1/faces:50000" (kMethods names the methods),
+// Run names: "BM_Evaluate/BSpline/coherent:1/faces:50000" (runName),
 // "BM_InlinePhong/coherent:1/faces:50000".
 void evaluateSizes(benchmark::internal::Benchmark* b) {
     b->ArgNames({"coherent", "faces"});
@@ -101,11 +101,11 @@ void evaluateSizes(benchmark::internal::Benchmark* b) {
 }
 
 [[maybe_unused]] const bool registered = [] {
-    for (const NamedMethod& m : kMethods)
-        benchmark::RegisterBenchmark((std::string("BM_Evaluate/") + m.name).c_str(), BM_Evaluate, m.method)
+    for (Method m : kMethods)
+        benchmark::RegisterBenchmark(runName("BM_Evaluate", m).c_str(), BM_Evaluate, m)
             ->Apply(evaluateSizes);
-    for (const NamedMethod& m : kMethods)
-        benchmark::RegisterBenchmark((std::string("BM_EvaluateBatch/") + m.name).c_str(), BM_EvaluateBatch, m.method)
+    for (Method m : kMethods)
+        benchmark::RegisterBenchmark(runName("BM_EvaluateBatch", m).c_str(), BM_EvaluateBatch, m)
             ->Apply(evaluateSizes);
     benchmark::RegisterBenchmark("BM_InlinePhong", BM_InlinePhong)->Apply(evaluateSizes);
     return true;

@@ -18,7 +18,7 @@ target_link_libraries(bsnormal_tests PRIVATE bsnormal_suite bsnormal::bsnormal C
 # The repository's test meshes (data/meshes; sources and terms in data/README.md).
 target_compile_definitions(bsnormal_tests PRIVATE BSNORMAL_TEST_MESHES="${PROJECT_SOURCE_DIR}/data/meshes"
     BSNORMAL_SUZANNE="${PROJECT_SOURCE_DIR}/examples/render/models/suzanne.obj")
-catch_discover_tests(bsnormal_tests)
+catch_discover_tests(bsnormal_tests EXTRA_ARGS -w NoTests)  # a name that matches no case fails
 
 # Tests of the steps themselves: the internal headers, and the library's objects linked directly,
 # so that they run against a shared-library build too.
@@ -29,7 +29,7 @@ add_executable(bsnormal_internal_tests
     internal/kernels_test.cpp)
 target_include_directories(bsnormal_internal_tests PRIVATE support ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal_suite bsnormal_objects Catch2::Catch2)
-catch_discover_tests(bsnormal_internal_tests TEST_PREFIX "internal.")
+catch_discover_tests(bsnormal_internal_tests TEST_PREFIX "internal." EXTRA_ARGS -w NoTests)
 
 # The CMake package, consumed from the build tree and from an install tree; the consumer asks for
 # this project's version, so a version file that refused it would fail here.

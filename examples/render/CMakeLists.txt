@@ -61,7 +61,7 @@ if(BSNORMAL_WITH_TESTS)
         tests/scene_mesh_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
-    catch_discover_tests(bsn_render_tests TEST_PREFIX "render.")
+    catch_discover_tests(bsn_render_tests TEST_PREFIX "render." EXTRA_ARGS -w NoTests)
 
     # One run of bsn-render, checked by tests/render_smoke.cmake (its header lists the checks):
     #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [CHECKS -DEXPECT_...=value ...])

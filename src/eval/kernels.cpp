@@ -43,7 +43,7 @@ constexpr Kernel bsplineKernelScalar = &recordKernel<BSplineFace, evaluateBSplin
 
 #if BSNORMAL_AVX2
 // The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
-// multiply-adds). The target attribute stays on these functions: the SSE2 helpers of evaluate.hpp
+// multiply-adds). The target attribute stays on these functions: the SSE2 helpers of eval/blend.hpp
 // they call are inlined into them (and re-encoded), and no function of external linkage is ever
 // compiled with AVX2, so nothing can leak these instructions to processors without them.
 #define BSNORMAL_TARGET __attribute__((target("avx2,fma")))

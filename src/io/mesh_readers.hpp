@@ -120,6 +120,9 @@ private:
     std::size_t mask_;
 };
 
+/// ASCII lower case, independent of the locale (file extensions, STL keywords).
+inline char asciiLower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
+
 /// The bits of a float for a hash key, with -0 taken as +0 (they are the same position).
 inline std::uint64_t keyBits(float value) { return std::bit_cast<std::uint32_t>(value + 0.0f); }
 

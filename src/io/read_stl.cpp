@@ -14,7 +14,8 @@
 namespace bsnormal::detail {
 namespace {
 
-constexpr std::size_t kHeaderBytes = 84, kTriangleBytes = 50;
+// Binary STL: an 80-byte header, the triangle count (uint32 at byte 80), then 50 bytes a triangle.
+constexpr std::size_t kCountOffset = 80, kHeaderBytes = kCountOffset + 4, kTriangleBytes = 50;
 
 std::uint32_t littleEndian32(std::string_view bytes, std::size_t at) {
     std::uint32_t v = 0;
@@ -23,9 +24,8 @@ std::uint32_t littleEndian32(std::string_view bytes, std::size_t at) {
 }
 
 bool equalNoCase(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return (x >= 'A' && x <= 'Z' ? x - 'A' + 'a' : x) == (y >= 'A' && y <= 'Z' ? y - 'A' + 'a' : y);
-           });
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return asciiLower(x) == asciiLower(y); });
 }
 
 // Control bytes other than tabs and line ends: a binary header that happens to start with "solid".
@@ -37,7 +37,7 @@ bool hasBinaryBytes(std::string_view bytes) {
 }
 
 Mesh readBinary(std::string_view bytes, const std::string& name) {
-    const std::uint32_t count = littleEndian32(bytes, 80);
+    const std::uint32_t count = littleEndian32(bytes, kCountOffset);
     Mesh mesh;
     mesh.positions.reserve(3 * std::size_t(count));
     mesh.triangles.reserve(count);
@@ -153,7 +153,7 @@ private:
 
 bool hasBinaryStlSize(std::string_view bytes) {
     return bytes.size() >= kHeaderBytes &&
-           kHeaderBytes + kTriangleBytes * std::uint64_t(littleEndian32(bytes, 80)) == bytes.size();
+           kHeaderBytes + kTriangleBytes * std::uint64_t(littleEndian32(bytes, kCountOffset)) == bytes.size();
 }
 
 Mesh readStl(std::string_view bytes, const std::string& name) {
@@ -167,7 +167,7 @@ Mesh readStl(std::string_view bytes, const std::string& name) {
         failFile(name, "not an STL file: " + std::to_string(bytes.size()) +
                            " bytes are too few for binary STL (84 at least), and it does not start with 'solid'");
     } else {
-        const std::uint64_t count = littleEndian32(bytes, 80), needed = kHeaderBytes + kTriangleBytes * count;
+        const std::uint64_t count = littleEndian32(bytes, kCountOffset), needed = kHeaderBytes + kTriangleBytes * count;
         failFile(name, std::string(needed > bytes.size() ? "truncated binary STL" : "binary STL with extra bytes") +
                            ": its header says " + std::to_string(count) + " triangles, " + std::to_string(needed) +
                            " bytes, but the file has " + std::to_string(bytes.size()));

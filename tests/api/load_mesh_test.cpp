@@ -105,7 +105,7 @@ TEST_CASE("loadMesh OBJ: v with w or with a color, +signs and exponents", "[load
     CHECK(sameFaces(faces(mesh), {{P0, P1, P2}}));
 }
 
-TEST_CASE("loadMesh OBJ: vn is used; a vertex with two normals becomes two vertices", "[load][obj]") {
+TEST_CASE("loadMesh OBJ: vn is used, and a vertex with two normals becomes two vertices", "[load][obj]") {
     // Two triangles share the edge 1-3; vertex 1 has normal 1 in one face and 2 in the other.
     const std::string text = kSquare +
                              "vn 0 0 1\nvn 0 0.6 0.8\nvn 0 0 1\n"
@@ -148,7 +148,7 @@ TEST_CASE("loadMesh: keepNormals false drops the file's normals before they spli
     CHECK(plain.positions.size() == 3);
 }
 
-TEST_CASE("loadMesh OBJ: v/vt/vn corners; normals dropped when some corners have none", "[load][obj]") {
+TEST_CASE("loadMesh OBJ: v/vt/vn corners, with normals dropped when some corners have none", "[load][obj]") {
     const std::string head = kSquare + "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n";
     const Mesh all = loadText("all.obj", head + "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/2/1\n");
     CHECK(all.normals.size() == 4);
@@ -546,7 +546,7 @@ const std::string kAsciiStl =
 
 }  // namespace
 
-TEST_CASE("loadMesh STL: ASCII and binary; corners at one position become one vertex", "[load][stl]") {
+TEST_CASE("loadMesh STL: ASCII and binary, with corners at one position become one vertex", "[load][stl]") {
     const std::vector<Face> square = {{P0, P1, P2}, {P0, P2, P3}};
     const Mesh ascii = loadText("ascii.stl", kAsciiStl);
     CHECK(sameFaces(faces(ascii), square));

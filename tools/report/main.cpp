@@ -75,7 +75,7 @@ double medianNanoseconds(int rounds, F&& run) {
 // as evaluateNormal takes them, for timing), the truth at the hits and the truth's own kink.
 struct Sampled {
     std::vector<suite::EdgeSides> edges;
-    std::vector<suite::Hit> hits;
+    std::vector<suite::SurfaceHit> hits;
     std::vector<Hit> plainHits;
     std::vector<glm::dvec3> truths;
     double truthKink = 0.0;
@@ -87,7 +87,7 @@ Sampled sample(const Mesh& mesh, std::span<const std::uint32_t> smoothFaces, flo
     s.edges = suite::smoothEdges(mesh, smoothFaces, crease);
     s.hits = suite::sampleHits(mesh, smoothFaces, hitCount, seed);
     s.plainHits.reserve(s.hits.size());
-    for (const suite::Hit& h : s.hits) s.plainHits.push_back({h.face, h.barycentric});
+    for (const suite::SurfaceHit& h : s.hits) s.plainHits.push_back({h.face, h.barycentric});
     s.truths = suite::truthAt(s.hits, truth);
     s.truthKink = suite::crossEdgeKink(mesh, s.edges, truth);
     return s;

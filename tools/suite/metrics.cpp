@@ -90,7 +90,7 @@ std::vector<bsnormal::Hit> uniformFaceHits(std::size_t faceCount, std::size_t co
     return hits;
 }
 
-std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
+std::vector<SurfaceHit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
                             std::uint64_t seed) {
     std::vector<std::uint32_t> all;
     if (faces.empty()) {
@@ -106,7 +106,7 @@ std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> fac
     }
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Hit> hits;
+    std::vector<SurfaceHit> hits;
     hits.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t index = std::min<std::size_t>(
@@ -121,14 +121,14 @@ std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> fac
     return hits;
 }
 
-std::vector<glm::dvec3> truthAt(std::span<const Hit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
+std::vector<glm::dvec3> truthAt(std::span<const SurfaceHit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
     std::vector<glm::dvec3> truths;
     truths.reserve(hits.size());
-    for (const Hit& h : hits) truths.push_back(truth(h.point));
+    for (const SurfaceHit& h : hits) truths.push_back(truth(h.point));
     return truths;
 }
 
-ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths) {
+ErrorStats angularError(std::span<const SurfaceHit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths) {
     std::vector<double> errors;
     errors.reserve(hits.size());
     for (std::size_t i = 0; i < hits.size(); ++i)

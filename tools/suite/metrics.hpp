@@ -24,8 +24,9 @@ inline bool isUnit(const glm::vec3& n, double tolerance = 1e-5) {
            std::abs(glm::length(glm::dvec3(n)) - 1.0) <= tolerance;
 }
 
-/// A shading query: face, barycentric (u, v) as NormalField takes them, and the point they name.
-struct Hit {
+/// A sampled point of a face: face and barycentric (u, v) as NormalField takes them (a bsnormal::Hit),
+/// and the point they name, where the truth is evaluated.
+struct SurfaceHit {
     std::uint32_t face;
     glm::vec2 barycentric;
     glm::dvec3 point;
@@ -35,7 +36,7 @@ struct Hit {
 using Evaluator = std::function<glm::vec3(std::uint32_t face, glm::vec2 barycentric)>;
 
 /// `count` hits uniformly distributed by area over `faces` (all faces when empty), from `seed`.
-std::vector<Hit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
+std::vector<SurfaceHit> sampleHits(const Mesh& mesh, std::span<const std::uint32_t> faces, std::size_t count,
                             std::uint64_t seed);
 
 /// `count` hits for NormalField::evaluateNormals: faces uniform over 0..faceCount-1 (not by
@@ -48,10 +49,10 @@ struct ErrorStats {
 };
 
 /// The truth at each hit, computed once for all methods measured on the same hits.
-std::vector<glm::dvec3> truthAt(std::span<const Hit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+std::vector<glm::dvec3> truthAt(std::span<const SurfaceHit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth);
 
 /// Angle between the evaluated normal and the truth at each hit (`truths` from truthAt).
-ErrorStats angularError(std::span<const Hit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths);
+ErrorStats angularError(std::span<const SurfaceHit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths);
 
 /// An edge with exactly two faces, seen from each: the corner indices (0..2) of the edge's first
 /// and second vertex (the smaller and the larger index) in each face.

@@ -35,7 +35,7 @@ TEST_CASE("Suite: the ellipsoid's closest-point normal is perpendicular to the s
 
 TEST_CASE("Suite: area-uniform hits lie on their faces", "[suite]") {
     const suite::Surface torus = suite::torus(24, 8);
-    for (const suite::Hit& h : suite::sampleHits(torus.mesh, {}, 1000, 1)) {
+    for (const suite::SurfaceHit& h : suite::sampleHits(torus.mesh, {}, 1000, 1)) {
         CHECK(h.barycentric.x >= 0.0f);
         CHECK(h.barycentric.y >= 0.0f);
         CHECK(h.barycentric.x + h.barycentric.y <= 1.0f);
@@ -55,7 +55,7 @@ TEST_CASE("Suite: area-uniform hits fall on faces in proportion to their area", 
     mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
     std::size_t onLarge = 0;
     const auto hits = suite::sampleHits(mesh, {}, 100000, 7);
-    for (const suite::Hit& h : hits) onLarge += h.face == 1;
+    for (const suite::SurfaceHit& h : hits) onLarge += h.face == 1;
     CHECK(double(onLarge) / double(hits.size()) == Approx(0.9).margin(0.005));
 }
 

@@ -76,7 +76,7 @@ TEST_CASE("loadSceneMesh: bad mesh files are errors naming the file", "[scene me
                       Contains("/nonexistent/missing.obj"));
 }
 
-TEST_CASE("loadSceneMeshes: one mesh per object; a failure names the object", "[scene mesh][bad input]") {
+TEST_CASE("loadSceneMeshes: one mesh per object, and a failure names the object", "[scene mesh][bad input]") {
     const TempFile broken("broken.obj", "v 0 0 0\nf 1 1 1 1\nf 1 2\n");
     const Scene scene = parseScene("camera position 0 -5 0 look_at 0 0 0\nobject ball\nobject file " +
                                        broken.path().filename().string() + "\n",

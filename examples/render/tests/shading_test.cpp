@@ -61,7 +61,7 @@ TEST_CASE("shading: oblique light, viewer above: Kd cos(t) and Ks cos(t)^n", "[s
     checkNear(lightTerm(m, glm::vec3(1.f), kN, s, kN, 1.f), expected);
 }
 
-TEST_CASE("shading: no diffuse nor specular from a light behind the normal; R.V < 0 counts as 0", "[shading]") {
+TEST_CASE("shading: no diffuse nor specular from a light behind the normal, and R.V < 0 counts as 0", "[shading]") {
     const Material m = testMaterial();
     const glm::vec3 below = glm::normalize(glm::vec3(0.2f, 0.f, -1.f));
     checkNear(lightTerm(m, glm::vec3(1.f), kN, below, kN, 1.f), glm::vec3(0.f));

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Times the per-hit evaluation of another commit beside this tree's, in one run on one machine:
+# builds both versions' benchmarks (Release), runs them in alternation ROUNDS times, and prints the
+# median ns per hit of each evaluation benchmark for both, with their ratio. For changes that
+# must not cost speed (docs/layout.md, "Hiding the internals").
+# Usage: scripts/compare-evaluation.sh REV [ROUNDS (default 7)] [FILTER (Google Benchmark regex)]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+rev=${1:?usage: compare-evaluation.sh REV [ROUNDS] [FILTER]}
+rounds=${2:-7}
+filter=${3:-'BM_Evaluate(Batch)?/.*/(faces:50000|faces:1000000)$'}
+jobs=$(nproc 2>/dev/null || echo 2)
+work=$root/build/compare
+old=$work/$(git -C "$root" rev-parse --short "$rev")
+"$root/scripts/install-dependencies.sh"
+
+rm -rf "$old/src" && mkdir -p "$old/src"
+git -C "$root" archive "$rev" | tar -x -C "$old/src"
+# Options both versions know; an older one builds its suite with OpenMesh.
+parts=(-DCMAKE_BUILD_TYPE=Release -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_BUILD_BENCHMARKS=ON)
+cmake -S "$old/src" -B "$old/build" "${parts[@]}" >/dev/null
+cmake --build "$old/build" -j "$jobs" --target bsnormal_benchmarks >/dev/null
+cmake -S "$root" -B "$work/current" "${parts[@]}" -DBSNORMAL_BUILD_TOOLS=OFF >/dev/null
+cmake --build "$work/current" -j "$jobs" --target bsnormal_benchmarks >/dev/null
+
+for ((r = 0; r < rounds; ++r)); do
+    for side in old current; do
+        program=$old/build/benchmarks/bsnormal_benchmarks
+        [ "$side" = current ] && program=$work/current/benchmarks/bsnormal_benchmarks
+        "$program" --benchmark_filter="$filter" --benchmark_min_time=0.2 --benchmark_format=json \
+            > "$work/round$r-$side.json" 2>/dev/null
+    done
+done
+
+/usr/bin/python3 - "$work" "$rounds" "$rev" <<'PY'
+import json, re, statistics, sys
+work, rounds, rev = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+# Commits before the benchmarks were named by method wrote the Method enum's value instead.
+old_names = ["Flat", "Phong", "BSpline", "PN"]
+def normalize(name):
+    return re.sub(r"method:(\d)", lambda m: old_names[int(m.group(1))], name)
+times = {"old": {}, "current": {}}
+for r in range(rounds):
+    for side in times:
+        for b in json.load(open(f"{work}/round{r}-{side}.json"))["benchmarks"]:
+            times[side].setdefault(normalize(b["name"]), []).append(b["ns_per_eval"])
+print(f"median ns per hit over {rounds} alternating rounds; ratio = this tree / {rev}")
+print(f"{'benchmark':58} {rev:>12} {'this tree':>12} {'ratio':>7}")
+for name in sorted(times["current"]):
+    if name not in times["old"]:
+        continue
+    a, b = statistics.median(times["old"][name]), statistics.median(times["current"][name])
+    print(f"{name:58} {a:12.1f} {b:12.1f} {b / a:7.3f}")
+PY
