@@ -23,6 +23,14 @@ function(bsnormal_part_wanted option result)
     endif()
 endfunction()
 
+# bsnormal_part_needs(<list> <found> <description>): appends <description> to the list variable
+# <list> unless <found> (a variable, such as Catch2_FOUND, or a path variable) is true.
+macro(bsnormal_part_needs list found description)
+    if(NOT ${found})
+        list(APPEND ${list} "${description}")
+    endif()
+endmacro()
+
 # bsnormal_part_resolve(<option> <what> <result> [MISSING <description>...]): after the part's
 # find_package calls, decides whether it is built. MISSING lists what was not found (empty: all
 # there). Sets <result> to TRUE or FALSE; stops the configure when the option is ON and something

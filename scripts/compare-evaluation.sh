@@ -4,6 +4,7 @@
 # median ns per hit of each evaluation benchmark for both, with their ratio. For changes that
 # must not cost speed (docs/layout.md, "Hiding the internals").
 # Usage: scripts/compare-evaluation.sh REV [ROUNDS (default 7)] [FILTER (Google Benchmark regex)]
+#        SUMMARY_ONLY=1 scripts/compare-evaluation.sh REV ROUNDS   (the table again from the last runs)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 rev=${1:?usage: compare-evaluation.sh REV [ROUNDS] [FILTER]}
@@ -12,6 +13,7 @@ filter=${3:-'BM_Evaluate(Batch)?/.*/(faces:50000|faces:1000000)$'}
 jobs=$(nproc 2>/dev/null || echo 2)
 work=$root/build/compare
 old=$work/$(git -C "$root" rev-parse --short "$rev")
+if [ -z "${SUMMARY_ONLY:-}" ]; then
 "$root/scripts/install-dependencies.sh"
 
 rm -rf "$old/src" && mkdir -p "$old/src"
@@ -23,6 +25,10 @@ cmake --build "$old/build" -j "$jobs" --target bsnormal_benchmarks >/dev/null
 cmake -S "$root" -B "$work/current" "${parts[@]}" -DBSNORMAL_BUILD_TOOLS=OFF >/dev/null
 cmake --build "$work/current" -j "$jobs" --target bsnormal_benchmarks >/dev/null
 
+# Commits before the benchmarks were named by method wrote the Method enum's value (method:N, in
+# the order Flat, Phong, BSpline, PN): a filter naming a method matches either form.
+filter=$(printf '%s' "$filter" | sed -E 's#\bFlat\b#(Flat|method:0)#g; s#\bPhong\b#(Phong|method:1)#g;
+                                          s#\bBSpline\b#(BSpline|method:2)#g; s#\bPN\b#(PN|method:3)#g')
 for ((r = 0; r < rounds; ++r)); do
     for side in old current; do
         program=$old/build/benchmarks/bsnormal_benchmarks
@@ -31,6 +37,7 @@ for ((r = 0; r < rounds; ++r)); do
             > "$work/round$r-$side.json" 2>/dev/null
     done
 done
+fi
 
 /usr/bin/python3 - "$work" "$rounds" "$rev" <<'PY'
 import json, re, statistics, sys
@@ -43,12 +50,16 @@ times = {"old": {}, "current": {}}
 for r in range(rounds):
     for side in times:
         for b in json.load(open(f"{work}/round{r}-{side}.json"))["benchmarks"]:
-            times[side].setdefault(normalize(b["name"]), []).append(b["ns_per_eval"])
-print(f"median ns per hit over {rounds} alternating rounds; ratio = this tree / {rev}")
-print(f"{'benchmark':58} {rev:>12} {'this tree':>12} {'ratio':>7}")
+            times[side].setdefault(normalize(b["name"]), []).append(b["ns_per_eval"] * 1e9)  # a counter in seconds
+# Medians, and minima: on a shared machine scattered hits can run in two modes (one about twice
+# the other, in either version), and the fastest round is the cost without interference.
+print(f"ns per hit over {rounds} alternating rounds: median and minimum; ratio = this tree / {rev}")
+print(f"{'benchmark':52} {'median':>8} {'this':>8} {'ratio':>6}   {'min':>8} {'this':>8} {'ratio':>6}")
 for name in sorted(times["current"]):
     if name not in times["old"]:
         continue
-    a, b = statistics.median(times["old"][name]), statistics.median(times["current"][name])
-    print(f"{name:58} {a:12.1f} {b:12.1f} {b / a:7.3f}")
+    old, new = times["old"][name], times["current"][name]
+    a, b = statistics.median(old), statistics.median(new)
+    c, d = min(old), min(new)
+    print(f"{name:52} {a:8.1f} {b:8.1f} {b / a:6.3f}   {c:8.1f} {d:8.1f} {d / c:6.3f}")
 PY

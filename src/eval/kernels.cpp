@@ -134,16 +134,19 @@ BSNORMAL_TARGET glm::vec3 pnKernelAvx2(const void* records, const FieldStorage* 
     return finishAvx2(n, r.clamped(), *s, face);
 }
 
-BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
-                                          glm::vec2 uv) noexcept {
-    assert(face < s->faceCount);
-    const PhongFace& r = static_cast<const PhongFace*>(records)[face];
-    const glm::vec4* normals = s->vertexNormals.data();
+BSNORMAL_TARGET inline glm::vec3 phongAvx2(const PhongFace& r, const glm::vec4* normals, const FieldStorage& s,
+                                           std::uint32_t face, glm::vec2 uv) noexcept {
     const float b = uv.x, c = uv.y, a = 1.0f - b - c;
     __m128 n = _mm_mul_ps(_mm_set1_ps(a), _mm_loadu_ps(&normals[r.index(0)].x));
     n = _mm_fmadd_ps(_mm_set1_ps(b), _mm_loadu_ps(&normals[r.index(1)].x), n);
     n = _mm_fmadd_ps(_mm_set1_ps(c), _mm_loadu_ps(&normals[r.index(2)].x), n);
-    return finishAvx2(n, r.clamped(), *s, face);
+    return finishAvx2(n, r.clamped(), s, face);
+}
+
+BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                          glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    return phongAvx2(static_cast<const PhongFace*>(records)[face], s->vertexNormals.data(), *s, face, uv);
 }
 
 // How far ahead evaluateMany prefetches the records of scattered hits.
@@ -239,8 +242,10 @@ BSNORMAL_TARGET void pnManyAvx2(const FieldStorage& s, std::span<const Hit> hits
 }
 
 BSNORMAL_TARGET void phongManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const PhongFace* records = s.phong.data();
+    const glm::vec4* normals = s.vertexNormals.data();  // loaded once, not per hit
     for (std::size_t i = 0; i < hits.size(); ++i)
-        out[i] = phongKernelAvx2(s.phong.data(), &s, hits[i].face, hits[i].barycentric);
+        out[i] = phongAvx2(records[hits[i].face], normals, s, hits[i].face, hits[i].barycentric);
 }
 
 bool hasAvx2() noexcept {

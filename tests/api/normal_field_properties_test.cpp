@@ -1,4 +1,4 @@
-// The five properties the B-spline field promises (docs/method.md, section 6), on the analytic
+// The five properties the B-spline field promises (docs/method.md, section 3), on the analytic
 // surfaces: interpolation, continuity, planar exactness, quadratic reproduction, finite unit results.
 
 #include "metrics.hpp"

@@ -62,7 +62,7 @@ Prepared prepare(Mesh mesh, const std::function<glm::dvec3(const glm::dvec3&)>& 
 
 // The lattice's diagonals run (i, j) -> (i + 1, j + 1); the two corner squares at (n, 0) and
 // (0, n) have a diagonal with no straight continuation at either end, which therefore gets no
-// detail (docs/method.md, section 5).
+// detail (docs/method.md, section 4).
 bool inCornerSquareWithoutContinuation(const Mesh& lattice, std::uint32_t f, int n) {
     bool lowerRight = true, upperLeft = true;
     for (int k = 0; k < 3; ++k) {
