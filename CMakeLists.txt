@@ -75,8 +75,10 @@ if(NOT BUILD_SHARED_LIBS)
     target_compile_definitions(bsnormal_headers INTERFACE BSNORMAL_STATIC_DEFINE)
 endif()
 
-# The library's objects, compiled once: the library is made of them, and the internal tests link
-# them directly (a shared library hides its internals).
+# The library's objects, compiled once: the library is made of them, and the internal tests and
+# bsn-report link them directly (a shared library hides its internals). Compile options and
+# properties that a parent project sets on `bsnormal` therefore do not reach its sources; set them
+# on `bsnormal_objects` (POSITION_INDEPENDENT_CODE follows CMAKE_POSITION_INDEPENDENT_CODE).
 add_library(bsnormal_objects OBJECT ${BSNORMAL_SOURCES})
 target_include_directories(bsnormal_objects PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bsnormal_objects PUBLIC bsnormal_headers)
@@ -183,12 +185,15 @@ if(want_examples)
         MISSING ${missing})
 endif()
 
+# Before any folder that adds tests (tools/ and examples/ have tests of their own).
+if(BSNORMAL_WITH_TESTS OR BSNORMAL_BUILD_FUZZERS)
+    enable_testing()
+endif()
 # The analytic suite (GLM only) serves the tests, the benchmarks, the report and the examples.
 if(BSNORMAL_WITH_TESTS OR BSNORMAL_WITH_BENCHMARKS OR BSNORMAL_WITH_TOOLS OR BSNORMAL_WITH_PRINT_NORMALS)
     add_subdirectory(tools)
 endif()
 if(BSNORMAL_WITH_TESTS)
-    enable_testing()
     add_subdirectory(tests)
 endif()
 if(BSNORMAL_WITH_BENCHMARKS)
@@ -198,6 +203,5 @@ if(BSNORMAL_WITH_PRINT_NORMALS)
     add_subdirectory(examples)
 endif()
 if(BSNORMAL_BUILD_FUZZERS)
-    enable_testing()
     add_subdirectory(fuzz)
 endif()

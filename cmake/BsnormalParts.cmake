@@ -9,7 +9,7 @@ function(bsnormal_part option what default)
     set_property(CACHE ${option} PROPERTY STRINGS AUTO ON OFF)
     string(TOUPPER "${${option}}" value)
     if(NOT value MATCHES "^(AUTO|ON|OFF|TRUE|FALSE|YES|NO|1|0)$")
-        message(FATAL_ERROR "${option}=${${option}}: expected AUTO, ON or OFF")
+        message(FATAL_ERROR "${option}=${${option}}: expected AUTO, ON or OFF (or TRUE, FALSE, YES, NO, 1, 0)")
     endif()
 endfunction()
 

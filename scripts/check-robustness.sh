@@ -20,7 +20,7 @@ cmake -S "$root" -B "$out/asan" "${common[@]}" \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake --build "$out/asan" -j "$jobs"
 # The package tests build a consumer project without these flags: they are the default build's.
-ctest --test-dir "$out/asan" --output-on-failure -j "$jobs" -E '^package\.'
+ctest --test-dir "$out/asan" --output-on-failure -j "$jobs" --no-tests=error -E '^package\.'
 
 echo "== TSan: evaluation from several threads (${SECONDS} s so far)"
 cmake -S "$root" -B "$out/tsan" "${common[@]}" -DCMAKE_CXX_FLAGS="-fsanitize=thread"
@@ -31,5 +31,5 @@ echo "== libFuzzer: corpus replay and ${seconds} s of fuzzing per target (${SECO
 cmake -S "$root" -B "$out/fuzz" "${common[@]}" -DBSNORMAL_BUILD_TESTS=OFF -DBSNORMAL_BUILD_TOOLS=OFF \
     -DBSNORMAL_BUILD_FUZZERS=ON -DBSNORMAL_FUZZ_SECONDS="$seconds"
 cmake --build "$out/fuzz" -j "$jobs" --target fuzz_load_mesh fuzz_build_field
-ctest --test-dir "$out/fuzz" --output-on-failure -j "$jobs"
+ctest --test-dir "$out/fuzz" --output-on-failure -j "$jobs" --no-tests=error
 echo "== robustness checks passed in ${SECONDS} s"

@@ -37,7 +37,7 @@ if ((quick)); then
     "$root/scripts/install-dependencies.sh"
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
     cmake --build "$build" -j "$jobs"
-    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
     echo "== quick check passed in ${SECONDS} s"
     exit 0
 fi
@@ -51,8 +51,9 @@ if [ -z "${BSNORMAL_CHECK_COPY:-}" ]; then
     find "$copy" -mindepth 1 -maxdepth 1 ! -name build -exec rm -rf {} +
     if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
         # Tracked files and new ones not ignored: what `git add -A && git commit` would hold.
-        (cd "$root" && git ls-files -z --cached --others --exclude-standard |
-            xargs -0 sh -c 'for f; do [ -e "$f" ] && printf "%s\0" "$f"; done' sh |
+        # (A tracked file deleted in the tree is left out.)
+        (cd "$root" && git ls-files -z --cached --others --exclude-standard --deduplicate |
+            xargs -0 sh -c 'for f; do if [ -e "$f" ] || [ -L "$f" ]; then printf "%s\0" "$f"; fi; done' sh |
             tar --null -T - -cf -) | tar -C "$copy" -xf -
     else
         tar -C "$root" --exclude=./build -cf - . | tar -C "$copy" -xf -
@@ -70,13 +71,19 @@ stage "1. default build (GCC, every part) and every test"
 # Nothing in the tree may name the folder beside the repository that users do not have (the
 # pattern is built from parts so that this file does not name it either).
 beside="../"'shared'
-if grep -rIn --exclude-dir=build -F "$beside" "$root" >&2; then
+if (cd "$root" && find . -path ./build -prune -o -type f -print0 | xargs -0 grep -InF -- "$beside") >&2; then
     echo "check.sh: the files above name $beside, which a user's clone does not have" >&2
     exit 1
 fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
 cmake --build "$build" -j "$jobs"
-ctest --test-dir "$build" --output-on-failure -j "$jobs"
+# Every test folder must have registered its tests (a folder added before enable_testing() would
+# be silently skipped).
+for prefix in package internal tools render; do
+    ctest --test-dir "$build" -N -R "^$prefix\." | grep -q "Total Tests: [1-9]" ||
+        { echo "check.sh: no $prefix.* tests registered" >&2; exit 1; }
+done
+ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
 "$build/tools/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
 test "$(wc -l < "$build/report-smoke.csv")" -gt 300
@@ -93,6 +100,13 @@ cmake -S "$root" -B "$minimal/build" -DCMAKE_BUILD_TYPE=Release "${disabled[@]}"
 for part in "the tests" "the benchmarks" "bsn-report" "the example ray tracer bsn-render"; do
     grep -q "bsnormal: skipping $part" "$minimal.log" || { cat "$minimal.log"; echo "no skip message for $part" >&2; exit 1; }
 done
+# A part asked for explicitly fails the configure, naming what is missing.
+if cmake -S "$root" -B "$minimal/on" -DBSNORMAL_BUILD_TESTS=ON "${disabled[@]}" > "$minimal-on.log" 2>&1 ||
+    ! grep -q "BSNORMAL_BUILD_TESTS=ON but the tests cannot be built: not found: Catch2" "$minimal-on.log"; then
+    cat "$minimal-on.log"
+    echo "check.sh: BSNORMAL_BUILD_TESTS=ON without Catch2 did not fail the configure as it should" >&2
+    exit 1
+fi
 cmake --build "$minimal/build" -j "$jobs"
 cmake --install "$minimal/build" --prefix "$minimal/prefix" >/dev/null
 version=$(sed -n 's/^set(PACKAGE_VERSION "\(.*\)")$/\1/p' "$minimal/build/bsnormalConfigVersion.cmake")
@@ -103,10 +117,10 @@ cmake --build "$minimal/consumer" -j "$jobs"
 
 stage "3. shared library (BUILD_SHARED_LIBS=ON) and its tests"
 cmake -S "$root" -B "$build-shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
-    -DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_TOOLS=OFF \
+    -DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=OFF -DBSNORMAL_BUILD_TOOLS=ON \
     -DBSNORMAL_BUILD_EXAMPLES=OFF -DBSNORMAL_WARNINGS_AS_ERRORS=ON >/dev/null
 cmake --build "$build-shared" -j "$jobs"
-ctest --test-dir "$build-shared" --output-on-failure -j "$jobs"
+ctest --test-dir "$build-shared" --output-on-failure -j "$jobs" --no-tests=error
 
 stage "4. the library with clang, warnings as errors"
 cmake -S "$root" -B "$build-clang" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \

@@ -34,7 +34,7 @@ for ((r = 0; r < rounds; ++r)); do
         program=$old/build/benchmarks/bsnormal_benchmarks
         [ "$side" = current ] && program=$work/current/benchmarks/bsnormal_benchmarks
         "$program" --benchmark_filter="$filter" --benchmark_min_time=0.2 --benchmark_format=json \
-            > "$work/round$r-$side.json" 2>/dev/null
+            > "$work/round$r-$side.json"
     done
 done
 fi

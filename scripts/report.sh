@@ -9,7 +9,7 @@ build=${1:-$root/build/report}
 out=$root/docs/generated/results
 "$root/scripts/install-dependencies.sh"
 
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBSNORMAL_BUILD_TOOLS=ON -DBSNORMAL_BUILD_BENCHMARKS=ON
 cmake --build "$build" -j "$(nproc)"
 mkdir -p "$out"
 

@@ -31,8 +31,12 @@ target_include_directories(bsnormal_internal_tests PRIVATE support ${PROJECT_SOU
 target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal_suite bsnormal_objects Catch2::Catch2)
 catch_discover_tests(bsnormal_internal_tests TEST_PREFIX "internal." EXTRA_ARGS -w NoTests)
 
-# The CMake package, consumed from the build tree and from an install tree; the consumer asks for
-# this project's version, so a version file that refused it would fail here.
+# The CMake package, consumed from the build tree and from an install tree (when this project
+# installs); the consumer asks for this project's version, so a version file that refused it
+# would fail here.
+if(NOT BSNORMAL_INSTALL)
+    return()
+endif()
 set(consumer_options -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DBSNORMAL_VERSION=${BSNORMAL_MINOR_VERSION})
 add_test(NAME package.build_tree

@@ -14,15 +14,16 @@ if(BSNORMAL_WITH_TOOLS OR BSNORMAL_WITH_RENDER)
 endif()
 
 if(BSNORMAL_WITH_TOOLS)
-    # The report's measuring tool (scripts/report.sh runs it); reads which kernels run from src/.
+    # The report's measuring tool (scripts/report.sh runs it). It prints which kernels run, an
+    # internal of src/eval/, so it links the library's objects, which a shared library would hide.
     add_executable(bsn-report report/main.cpp)
     target_include_directories(bsn-report PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(bsn-report PRIVATE bsnormal_suite bsnormal_loop bsnormal::bsnormal)
+    target_link_libraries(bsn-report PRIVATE bsnormal_suite bsnormal_loop bsnormal_objects)
 endif()
 
 if(BSNORMAL_WITH_TESTS)
     # The tools' own tests: the truth, the metrics, the samplers and the Loop baseline.
-    add_executable(bsnormal_tools_tests ${PROJECT_SOURCE_DIR}/tests/support/main.cpp tests/suite_test.cpp)
+    add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp)
     target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
     if(TARGET bsnormal_loop)
         target_sources(bsnormal_tools_tests PRIVATE tests/loop_subdivision_test.cpp)

@@ -41,6 +41,8 @@ endif()
 
 add_executable(bsn-render main.cpp)
 target_link_libraries(bsn-render PRIVATE bsn_render_core)
+# Installed beside a shared libbsnormal, it finds it in the prefix's library folder.
+set_target_properties(bsn-render PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(BSNORMAL_INSTALL)
     install(TARGETS bsn-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     install(DIRECTORY scenes models DESTINATION ${INSTALLED_DATA_DIR})

@@ -34,7 +34,8 @@ public:
     /// Throws Error naming the culprit when a position or supplied normal is NaN or infinite
     /// (vertex index), a supplied normal has zero length (vertex index), a triangle indexes a
     /// vertex out of range (triangle index), `normals` is non-empty but not the size of
-    /// `positions`, there are more than 2^32 - 1 triangles, or `options` is out of range.
+    /// `positions`, there are more than 2^32 - 1 triangles, `options` is out of range, or (Phong)
+    /// the mesh needs more than 2^31 - 1 vertex normals.
     /// Everything else is valid input and evaluates to finite unit normals; the fallbacks for
     /// degenerate geometry (zero-area triangles, face normals that cancel) are in docs/method.md.
     static NormalField build(const MeshView& mesh, const Options& options = {});
@@ -49,8 +50,9 @@ public:
     /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
     /// to the vertex normal at each vertex and, across smooth edges, continuous between faces.
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
-        // The build's method, without a switch per hit; the record array and the storage are read
-        // side by side, so that nothing is found through a pointer found through another.
+        // The build's method, without a switch per hit. The record (records_ + face) and the
+        // field's scales or normal table (through storage_) are loaded side by side: the record,
+        // the slow load, is one pointer away from this object, as when they were members.
         return kernel_(records_, storage_.get(), face, barycentric);
     }
 

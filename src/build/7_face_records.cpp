@@ -86,8 +86,8 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
             glm::dvec3 stored;
             for (int i = 0; i < 3; ++i) {
                 r.normal[k][i] = float(nk[i]);
-                r.mid[k][i] = static_cast<std::int16_t>(std::lround(std::clamp(mid[i], -1.0, 1.0) * double(kInt16Max)));
-                stored[i] = double(r.mid[k][i]) / double(kInt16Max);
+                r.mid[k][i] = encodeSnorm16(mid[i]);
+                stored[i] = decodeSnorm16(r.mid[k][i]);
             }
             lowest = std::min({lowest, glm::dot(nk, ng), glm::dot(stored, ng)});
         }
@@ -107,9 +107,6 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
         }
     storage.midScale = float(largestMid / double(kInt16Max));
     storage.skewScale = float(largestSkew / double(kInt8Max));
-    auto quantize = [](double x, float scale, long limit) {
-        return scale > 0.0f ? std::clamp(std::lround(x / double(scale)), -limit, limit) : 0l;
-    };
 
     storage.bspline.resize(storage.faceCount);
     for (std::size_t f = 0; f < storage.faceCount; ++f) {
@@ -125,8 +122,8 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
             for (int i = 0; i < 3; ++i) {
                 r.normal[k][i] = float(n[i]);
                 stored[i] = double(r.normal[k][i]);
-                r.mid[k][i] = static_cast<std::int16_t>(quantize(d.mid[i], storage.midScale, long(kInt16Max)));
-                r.skew[k][i] = static_cast<std::int8_t>(quantize(d.skew[i], storage.skewScale, long(kInt8Max)));
+                r.mid[k][i] = static_cast<std::int16_t>(encodeScaled(d.mid[i], storage.midScale, kInt16Max));
+                r.skew[k][i] = static_cast<std::int8_t>(encodeScaled(d.skew[i], storage.skewScale, kInt8Max));
                 mid[i] = double(r.mid[k][i]) * double(storage.midScale);
                 skew[i] = double(r.skew[k][i]) * double(storage.skewScale);
             }

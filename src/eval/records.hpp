@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +25,20 @@ inline constexpr float kInt16Max = 32767.0f;
 /// Full scale of BSpline's int8 skew vectors: value = stored * skew scale, |stored| <= 127.
 inline constexpr float kInt8Max = 127.0f;
 
+/// PN's mid-edge normal components: snorm16 of a value clamped to [-1, 1], and back.
+inline std::int16_t encodeSnorm16(double x) {
+    return static_cast<std::int16_t>(std::lround(std::clamp(x, -1.0, 1.0) * double(kInt16Max)));
+}
+inline double decodeSnorm16(std::int16_t stored) { return double(stored) / double(kInt16Max); }
+
+/// BSpline's mid and skew components: `x` in units of `scale`, rounded and clamped to
+/// [-limit, limit] (kInt16Max, kInt8Max); 0 where the scale is 0 (no detail in the whole mesh).
+/// Decoded as stored * scale.
+inline long encodeScaled(double x, float scale, float limit) {
+    const long bound = long(limit);
+    return scale > 0.0f ? std::clamp(std::lround(x / double(scale)), -bound, bound) : 0l;
+}
+
 /// Phong: the indices of the face's three vertex normals in FieldStorage::vertexNormals (12
 /// bytes). The first index carries kClampBit when the face takes the clamping path.
 struct PhongFace {
@@ -32,7 +47,8 @@ struct PhongFace {
     static constexpr std::uint32_t kClampBit = 0x80000000u;
     static constexpr std::uint32_t kIndexMask = 0x7fffffffu;  ///< also the most vertex normals a field may have
 
-    std::uint32_t index(int corner) const { return normalIndex[corner] & kIndexMask; }
+    /// Only the first index carries the bit: the others need no mask on the hit path.
+    std::uint32_t index(int corner) const { return corner == 0 ? normalIndex[0] & kIndexMask : normalIndex[corner]; }
     bool clamped() const { return (normalIndex[0] & kClampBit) != 0; }
 };
 
