@@ -102,7 +102,7 @@ for part in "the tests" "the benchmarks" "bsn-report" "the example ray tracer bs
 done
 # A part asked for explicitly fails the configure, naming what is missing.
 if cmake -S "$root" -B "$minimal/on" -DBSNORMAL_BUILD_TESTS=ON "${disabled[@]}" > "$minimal-on.log" 2>&1 ||
-    ! grep -q "BSNORMAL_BUILD_TESTS=ON but the tests cannot be built: not found: Catch2" "$minimal-on.log"; then
+    ! tr -s ' \n' '  ' < "$minimal-on.log" | grep -q "BSNORMAL_BUILD_TESTS=ON but the tests cannot be built: not found: Catch2"; then
     cat "$minimal-on.log"
     echo "check.sh: BSNORMAL_BUILD_TESTS=ON without Catch2 did not fail the configure as it should" >&2
     exit 1
