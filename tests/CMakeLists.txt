@@ -10,6 +10,7 @@ add_executable(bsnormal_tests
     api/normal_field_bad_input_test.cpp
     api/normal_field_hard_cases_test.cpp
     api/normal_field_invariance_test.cpp
+    api/normal_field_formulas_test.cpp
     api/load_mesh_test.cpp
     api/real_meshes_test.cpp
     api/concurrency_test.cpp)

@@ -137,19 +137,22 @@ TEST_CASE("Hard cases: an offset of 1e5 and a scale of 1e-5 change nothing but r
     for (bool offset : {true, false}) {
         Mesh moved = base.mesh;
         for (auto& p : moved.positions) p = offset ? 100.0f * p + glm::vec3(1e5f) : 1e-5f * p;
-        Mesh reference = base.mesh;
+        // Offset: the moved mesh shifted back, exactly (float positions near 1e5 are multiples of
+        // 1/128, and so are the differences); nothing in the build depends on where the mesh is.
+        // Scale: the torus itself, which the build sees at another size only.
+        Mesh reference = offset ? moved : base.mesh;
         if (offset)
-            for (auto& p : reference.positions) p = 100.0f * p;
+            for (auto& p : reference.positions) p -= glm::vec3(1e5f);
         INFO((offset ? "offset 1e5 (torus scaled to R = 100)" : "scaled by 1e-5"));
         for (Method method : kMethods) {
+            INFO(toString(method));
             const auto a = NormalField::build(moved.viewWithoutNormals(), {method});
             const auto b = NormalField::build(reference.viewWithoutNormals(), {method});
             double worst = 0.0;
             for (std::uint32_t f = 0; f < a.faceCount(); ++f)
                 for (const glm::vec2 at : test::closedTriangleGrid(4))
                     worst = std::max(worst, degreesBetween(a.evaluateNormal(f, at), b.evaluateNormal(f, at)));
-            // Offset: float positions near 1e5 are rounded to 1/128, 8e-5 of the radius 100.
-            CHECK(worst <= (offset ? 0.05 : 1e-3));
+            CHECK(worst <= (offset ? 0.0 : 1e-3));
         }
     }
 }
