@@ -48,7 +48,10 @@ public:
     /// b1/b2). Points in the closed triangle, and up to 1e-6 outside it, give a finite unit normal.
     ///
     /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
-    /// to the vertex normal at each vertex and, across smooth edges, continuous between faces.
+    /// to the vertex normal at each vertex and, across smooth edges, continuous between faces,
+    /// except where the face's blend would point below the face (a vertex normal below it, a
+    /// fold): there the blend is lifted into the face plane, which agrees with neither the vertex
+    /// normal nor the neighbour (docs/method.md, section 7, "The hemisphere").
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
         // The build's method, without a switch per hit. The record (records_ + face) and the
         // field's scales or normal table (through storage_) are loaded side by side: the record,

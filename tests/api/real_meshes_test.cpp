@@ -3,9 +3,12 @@
 // normals everywhere.
 
 #include "mesh_files.hpp"
+#include "metrics.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
 
 #include <fstream>
 #include <map>
@@ -13,6 +16,7 @@
 #include <string>
 
 using namespace bsnormal;
+using bsnormal::test::degreesBetween;
 
 namespace {
 
@@ -97,11 +101,14 @@ TEST_CASE("Real meshes: every mesh in the folder loads with the counts SOURCES.m
         REQUIRE(counts.count(name) == 1);
         const Mesh mesh = loadMesh(entry.path());
         CHECK(mesh.triangles.size() == counts.at(name).triangles);
-        // With corner normals, vertices are (position, normal) pairs; without, the file's own.
-        if (mesh.normals.empty())
-            CHECK(mesh.positions.size() == counts.at(name).vertices);
-        else
-            CHECK(mesh.positions.size() >= counts.at(name).vertices);
+        // With corner normals, vertices are the distinct (position, normal value) pairs the faces
+        // use, counted from the files' f and vn lines (bunny's f lines name 19794 index pairs and
+        // skull's 30936, a few of which repeat a pair by value); without, the file's own vertices,
+        // as they are when its normals are dropped.
+        const std::map<std::string, std::size_t> cornerPairs = {
+            {"beetle.obj", 1254}, {"bunny.obj", 19788}, {"nefertiti.obj", 299}, {"skull_low_resolution.obj", 30924}};
+        CHECK(mesh.positions.size() == (mesh.normals.empty() ? counts.at(name).vertices : cornerPairs.at(name)));
+        CHECK(loadMesh(entry.path(), {.keepNormals = false}).positions.size() == counts.at(name).vertices);
         const auto field = NormalField::build(mesh.view());
         CHECK(test::isUnit(field.evaluateNormal(0, {0.25f, 0.25f})));
         ++loaded;
@@ -156,4 +163,69 @@ TEST_CASE("Real meshes: nefertiti (CRLF, open base, vn) builds with every method
     CHECK(mesh.triangles.size() == 562);
     CHECK(test::countEdges(mesh).boundary == 34);
     checkEveryMethod(mesh);
+}
+
+namespace {
+
+// The face's unit geometric normal, in double; zero for a face without one.
+glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
+    const glm::uvec3 t = mesh.triangles[f];
+    const glm::dvec3 p0(mesh.positions[t[0]]), p1(mesh.positions[t[1]]), p2(mesh.positions[t[2]]);
+    const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
+    const double length = glm::length(c);
+    return length > 1e-12 * glm::dot(p1 - p0, p1 - p0) ? c / length : glm::dvec3(0.0);
+}
+
+// Where a blend points below its face, the field lifts it into the face plane (docs/method.md,
+// section 7): the result is then almost perpendicular to the face normal. Such points are the
+// documented exception to interpolation and continuity.
+bool lifted(const glm::vec3& n, const glm::dvec3& ng) { return glm::dot(glm::dvec3(n), ng) < 1e-3; }
+
+}  // namespace
+
+TEST_CASE("Real meshes: every method interpolates its vertex normals and is continuous across smooth edges, "
+          "except where a blend is lifted above its face",
+          "[real][properties]") {
+    std::vector<std::filesystem::path> files = {test::suzanne()};
+    for (const auto& entry : std::filesystem::directory_iterator(test::meshDir()))
+        if (entry.path().extension() == ".obj") files.push_back(entry.path());
+    std::size_t liftedCorners = 0, checkedEdges = 0;
+    for (const auto& file : files) {
+        const Mesh mesh = loadMesh(file);
+        // Smooth edges short of a fold: two faces back to back (dolphins.obj) face opposite ways,
+        // and no field can be continuous there.
+        const auto edges = suite::smoothEdges(mesh, {}, 179.0f);
+        for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+            INFO(file.filename().string() << ", " << toString(method));
+            const NormalField field = NormalField::build(mesh.view(), {method});
+            double atCorner = 0.0, jump = 0.0;
+            for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+                const glm::dvec3 ng = faceNormal(mesh, f);
+                if (ng == glm::dvec3(0.0)) continue;
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec3 n = field.evaluateNormal(f, test::cornerBarycentric(k));
+                    if (lifted(n, ng)) {
+                        ++liftedCorners;
+                        continue;
+                    }
+                    atCorner = std::max(atCorner, degreesBetween(n, field.vertexNormal(f, k)));
+                }
+            }
+            for (const auto& e : edges) {
+                const glm::dvec3 n0 = faceNormal(mesh, e.face[0]), n1 = faceNormal(mesh, e.face[1]);
+                if (n0 == glm::dvec3(0.0) || n1 == glm::dvec3(0.0)) continue;
+                ++checkedEdges;
+                for (float t = 0.0f; t <= 1.0f; t += 0.125f) {
+                    const glm::vec3 a = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
+                    const glm::vec3 b = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
+                    if (lifted(a, n0) || lifted(b, n1)) continue;
+                    jump = std::max(jump, degreesBetween(a, b));
+                }
+            }
+            CHECK(atCorner <= 1e-4);
+            CHECK(jump <= 1e-4);
+        }
+    }
+    CHECK(checkedEdges > 10000);
+    CHECK(liftedCorners > 0);  // the exception does occur on these meshes
 }

@@ -99,12 +99,15 @@ TEST_CASE("Edge detail: any quadratic field on a regular planar lattice is repro
 }
 
 TEST_CASE("Edge detail: a cubic field is reproduced exactly along every edge", "[stencils]") {
+    // A cubic in x and y: along any straight line it is a cubic in the line's parameter.
     auto f = [](const glm::dvec3& p) {
-        const double x = p.x / 6.0;
-        return glm::dvec3(x * x * x - 0.5 * x, 0.3 * x * x, 1.0);
+        const double x = p.x / 6.0, y = p.y / 6.0;
+        return glm::dvec3(x * x * x - 0.5 * x + 0.4 * x * y * y, 0.3 * x * x - 0.7 * y * y * y + 0.2 * x * x * y,
+                          1.0 + 0.1 * x * y);
     };
     const Prepared p = prepare(suite::planarLattice(6).mesh, f);
     double worst = 0.0;
+    std::size_t edges = 0;
     for (std::uint32_t face = 0; face < p.mesh.triangles.size(); ++face) {
         // A cubic's second difference changes along the line, so only edges with a continuation
         // at both ends are exact: those of faces inside the lattice's outer ring.
@@ -114,12 +117,17 @@ TEST_CASE("Edge detail: a cubic field is reproduced exactly along every edge", "
             inner = inner && q.x >= 1.0f && q.x <= 5.0f && q.y >= 1.0f && q.y <= 5.0f;
         }
         if (!inner) continue;
+        // All three edges: 0 -> 1 at (t, 0), 1 -> 2 at (1 - t, t), 2 -> 0 at (0, 1 - t), which on
+        // this lattice run horizontally, vertically and diagonally.
         for (double t = 0.0; t <= 1.0; t += 0.125) {
-            // Edge 0 -> 1 of every face (horizontal or diagonal on this lattice).
-            worst = std::max(worst, glm::length(p.evaluate(face, t, 0.0) - f(p.point(face, t, 0.0))));
+            const double at[3][2] = {{t, 0.0}, {1.0 - t, t}, {0.0, 1.0 - t}};
+            for (const auto& bc : at)
+                worst = std::max(worst, glm::length(p.evaluate(face, bc[0], bc[1]) - f(p.point(face, bc[0], bc[1]))));
         }
+        edges += 3;
     }
-    CHECK(worst <= 1e-6);
+    REQUIRE(edges >= 48);
+    CHECK(worst <= 1e-6);  // the details are stored in float (docs/method.md, property 4)
 }
 
 TEST_CASE("Edge detail: vanishes on spheres and cylinders with exact normals", "[stencils]") {

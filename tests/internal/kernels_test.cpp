@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 using namespace bsnormal;
@@ -44,18 +45,22 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
                 for (InstructionSet isa : available()) {
                     INFO("method " << toString(method) << ", " << detail::toString(isa) << (supplied ? ", supplied" : ""));
                     const auto kernel = selectKernel(field.get(), isa);
-                    double worst = 0.0;
-                    for (std::uint32_t f = 0; f < field->faceCount; ++f)
+                    double worst = 0.0, worstClamped = 0.0;
+                    for (std::uint32_t f = 0; f < field->faceCount; ++f) {
+                        const bool clamped = std::binary_search(field->clampedFaces.begin(), field->clampedFaces.end(), f);
                         for (int i = 0; i < 16; ++i) {
                             float u = unit(rng), v = unit(rng);
                             if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
                             u = std::max(u, 0.0f), v = std::max(v, 0.0f);
-                            worst = std::max(worst, test::degreesBetween(kernel(records, field.get(), f, {u, v}),
-                                                                         reference(records, field.get(), f, {u, v})));
+                            const double angle = test::degreesBetween(kernel(records, field.get(), f, {u, v}),
+                                                                      reference(records, field.get(), f, {u, v}));
+                            (clamped ? worstClamped : worst) = std::max(clamped ? worstClamped : worst, angle);
                         }
+                    }
                     // Different operation order (FMA, shuffles) moves the last bits; the clamping
                     // path's projection onto the face plane amplifies that near grazing.
-                    CHECK(worst <= 1e-3);
+                    CHECK(worst <= 5e-5);
+                    CHECK(worstClamped <= 1e-3);
                 }
             }
 }

@@ -118,5 +118,10 @@ object icosphere material m
         return std::abs(a - b);
     };
     CHECK(spread("flat") < 1e-4f);  // a far light: L.N and 1/d do not change
-    CHECK(spread("bspline") > 5 * spread("flat"));
+    // The smooth normals turn across the facet, so the intensity changes between the two rays
+    // (by about 1.05e-3 for each smooth method), where flat shading's does not at all.
+    for (const char* smooth : {"phong", "pn", "bspline"}) {
+        INFO(smooth);
+        CHECK(spread(smooth) > 5e-4f);
+    }
 }
