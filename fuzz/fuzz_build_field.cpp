@@ -1,7 +1,10 @@
 // libFuzzer target: NormalField::build on a mesh decoded from arbitrary bytes (any counts, raw or
 // small-integer coordinates with NaN, huge and tiny values, any indices, optional normals, any
 // options, valid or not), then evaluation at hits decoded from the rest. build may reject with
-// Error; once it accepts, every promise of normal_field.hpp is checked.
+// Error; once it accepts, these promises of normal_field.hpp are checked: the face count, finite
+// unit results (evaluateNormal, vertexNormal), the batch form bit for bit, the counter-clockwise
+// side, corner interpolation where the vertex normal is above its face, and a shadow-ray origin
+// never below a face whose vertex normals are above it. Continuity across edges is not checked here (tests/api cover it).
 //
 // Layout: [method] [weighting] [flags] [crease] [vertex count] [triangle count] [scale exponent]
 // [crease as a float, if flagged] then the coordinates, the indices, the normals (if flagged), then hits of 4 bytes each
@@ -13,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -124,5 +128,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (int k = 0; k < 3; ++k)
             if (const glm::vec3 n = field.vertexNormal(f, k); !suite::isUnit(n))
                 broken("vertexNormal is not a finite unit vector", f, {}, n);
+
+    // On faces with a normal of their own (clearly not degenerate, so that the library's test
+    // and this one agree): the result lies on the counter-clockwise side; at a corner whose vertex
+    // normal is above the face it is that vertex normal; the shadow-ray origin is never below it.
+    const glm::vec2 corners[3] = {{0, 0}, {1, 0}, {0, 1}};
+    for (const Hit& h : hits) {
+        const glm::uvec3 t = triangles[h.face];
+        const glm::dvec3 p0(positions[t[0]]), p1(positions[t[1]]), p2(positions[t[2]]);
+        const glm::dvec3 cross = glm::cross(p1 - p0, p2 - p0);
+        const double longest = std::max({glm::dot(p1 - p0, p1 - p0), glm::dot(p2 - p1, p2 - p1), glm::dot(p0 - p2, p0 - p2)});
+        if (!(glm::length(cross) > 1e-6 * longest) || !std::isfinite(longest)) continue;
+        const glm::dvec3 ng = glm::normalize(cross);
+        const glm::vec3 n = field.evaluateNormal(h.face, h.barycentric);
+        if (glm::dot(glm::dvec3(n), ng) < -1e-4) broken("evaluateNormal points below the face", h.face, h.barycentric, n);
+        for (int k = 0; k < 3; ++k) {
+            if (h.barycentric != corners[k]) continue;
+            const glm::dvec3 vertex(field.vertexNormal(h.face, k));
+            if (glm::dot(vertex, ng) > 1e-2 && glm::length(glm::dvec3(n) - vertex) > 1e-5)
+                broken("evaluateNormal at a corner is not its vertex normal", h.face, h.barycentric, n);
+        }
+        const glm::vec3 origin =
+            field.shadowRayOrigin(h.face, h.barycentric, positions[t[0]], positions[t[1]], positions[t[2]]);
+        const double w[3] = {1.0 - double(h.barycentric.x) - double(h.barycentric.y), h.barycentric.x, h.barycentric.y};
+        const glm::dvec3 p = w[0] * p0 + w[1] * p1 + w[2] * p2;
+        const double scale = std::max({glm::length(p0), glm::length(p1), glm::length(p2)});
+        // Each lift is along its vertex normal: above the face where the three normals are.
+        bool normalsAbove = true;
+        for (int k = 0; k < 3; ++k) normalsAbove = normalsAbove && glm::dot(glm::dvec3(field.vertexNormal(h.face, k)), ng) >= 0.0;
+        if (normalsAbove && glm::dot(glm::dvec3(origin) - p, ng) < -1e-5 * scale)
+            broken("shadowRayOrigin is below the face", h.face, h.barycentric, origin);
+    }
     return 0;
 }

@@ -73,7 +73,8 @@ public:
     /// Terminator", Ray Tracing Gems II, 2021): the hit point moved onto the smooth surface that
     /// the field's vertex normals imply, p' = p + sum_i w_i max(0, (P_i - p).n_i) n_i, with p the
     /// point at `barycentric` and w_i its weights. `p0`, `p1`, `p2`: the face's vertex positions,
-    /// in the field's object space. The offset is never below the face, is zero at the vertices
+    /// in the field's object space. The offset is never below the face when the face's three vertex
+    /// normals are on its counter-clockwise side (each lift is along one of them), is zero at the vertices
     /// and for Method::Flat, and grows with the curvature the normals imply (of the order of the
     /// sag of the edges). Offset the origin a little further along the ray as usual.
     glm::vec3 shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0, const glm::vec3& p1,

@@ -6,7 +6,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -165,7 +164,9 @@ TEST_CASE("loadMesh OBJ: a degenerate face is kept as written", "[load][obj]") {
     CHECK(mesh.triangles[0] == glm::uvec3(0, 0, 1));
 }
 
-TEST_CASE("loadMesh OBJ: a 100000-vertex polygon loads in linear time", "[load][obj][cost]") {
+// The cost of this and the next two inputs is measured in benchmarks/load_benchmark.cpp (time per
+// element at two sizes), not timed here.
+TEST_CASE("loadMesh OBJ: a 100000-vertex polygon loads as one fan", "[load][obj]") {
     const int n = 100000;
     std::string text;
     for (int i = 0; i < n; ++i)
@@ -174,17 +175,13 @@ TEST_CASE("loadMesh OBJ: a 100000-vertex polygon loads in linear time", "[load][
     text += "f";
     for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
     text += "\n";
-    const auto start = std::chrono::steady_clock::now();
     const Mesh mesh = loadText("huge_polygon.obj", text);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(mesh.triangles.size() == n - 2);
     CHECK(mesh.triangles.back() == glm::uvec3(0, n - 2, n - 1));
-    CHECK(seconds < 2.0);  // 0.03 to 0.04 s here; OpenMesh's quadratic reader took 2.5 s
 }
 
-TEST_CASE("loadMesh OBJ: one very long line costs its length, loaded or rejected", "[load][obj][cost]") {
+TEST_CASE("loadMesh OBJ: one very long line is loaded or rejected like a short one", "[load][obj]") {
     const std::size_t length = 8u << 20;  // 8 MiB
-    const auto start = std::chrono::steady_clock::now();
     CHECK(
         loadText("long_comment.obj", "#" + std::string(length, 'x') + "\n" + kSquare + "f 1 2 3\n").triangles.size() ==
         1);
@@ -192,8 +189,6 @@ TEST_CASE("loadMesh OBJ: one very long line costs its length, loaded or rejected
     std::string face = kSquare + "f";
     while (face.size() < length) face += " 1 2 3 4";
     CHECK(loadText("long_face.obj", face + "\n").triangles.size() == (face.size() - kSquare.size() - 1) / 2 - 2);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(seconds < 10.0);  // under 1 s in a release build
 }
 
 // ---- OBJ: what is rejected ----
@@ -684,15 +679,13 @@ TEST_CASE("loadMesh welding: vertices with different normals stay apart", "[load
     for (const glm::uvec3& t : mesh.triangles) CHECK(mesh.normals[t.x] == mesh.normals[t.y]);
 }
 
-TEST_CASE("loadMesh welding: many vertices in one place stay linear time", "[load][weld][cost]") {
+TEST_CASE("loadMesh welding: many vertices in one place weld into one", "[load][weld]") {
     // 200000 vertices within 1e-3 of each other with weld distance 1: one search each.
     std::string text;
     for (int i = 0; i < 200000; ++i)
         text += "v " + std::to_string((i % 1000) * 1e-6) + " " + std::to_string(i * 1e-9) + " 0\n";
     text += "f 1 2 3\n";
-    const auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = loadText("cluster.obj", text, {1.0f});
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 5.0);
+    const Mesh mesh = loadText("cluster.obj", text, {1.0f});  // its cost: benchmarks/load_benchmark.cpp
     CHECK(mesh.positions.size() == 1);
 }
 

@@ -1,5 +1,6 @@
 // Hard cases: degenerate and broken geometry builds and evaluates to finite unit normals with the
-// documented fallbacks; extreme offsets and scales change nothing but rounding.
+// documented fallbacks; extreme offsets and scales change nothing but rounding; the crease angle
+// decides at its threshold.
 
 #include "metrics.hpp"
 #include "surfaces.hpp"
@@ -9,6 +10,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
+#include <numbers>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -212,6 +215,16 @@ TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below t
                 const glm::vec3 lifted = field.shadowRayOrigin(f, uv, p0, p1, p2);
                 CHECK(glm::dot(glm::dvec3(lifted - p), ng) >= -1e-7);
                 if (method == Method::Flat) CHECK(glm::length(lifted - p) <= 1e-6f);
+                // Hanika's offset, written out from the field's vertex normals:
+                // p + sum_i w_i max(0, (P_i - p).n_i) n_i.
+                const double w[3] = {1.0 - double(uv.x) - double(uv.y), uv.x, uv.y};
+                const glm::dvec3 corners[3] = {glm::dvec3(p0), glm::dvec3(p1), glm::dvec3(p2)};
+                glm::dvec3 expected(p);
+                for (int k = 0; k < 3; ++k) {
+                    const glm::dvec3 n(field.vertexNormal(f, k));
+                    expected += w[k] * std::max(0.0, glm::dot(corners[k] - glm::dvec3(p), n)) * n;
+                }
+                CHECK(glm::length(glm::dvec3(lifted) - expected) <= 1e-6);
                 // Inside the face the flat point lies inside the sphere; the lift brings it closer.
                 if (uv.x > 0.0f && uv.y > 0.0f && uv.x + uv.y < 1.0f) {
                     total += 1.0;
@@ -220,5 +233,30 @@ TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below t
             }
         }
         if (method != Method::Flat) CHECK(closer == total);
+    }
+}
+
+TEST_CASE("Crease angle: an edge half a degree sharper than the threshold is hard, half a degree smoother is smooth",
+          "[hard cases][creases]") {
+    for (const double dihedral : {10.0, 40.0, 120.0}) {
+        // Two faces hinged on the edge (0, 0, 0)-(1, 0, 0), their normals `dihedral` degrees apart.
+        const double a = dihedral * std::numbers::pi / 180.0;
+        Mesh mesh;
+        mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -float(std::cos(a)), -float(std::sin(a))}};
+        mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
+        REQUIRE(degreesBetween(faceNormal(mesh, 0), faceNormal(mesh, 1)) == Approx(dihedral).margin(1e-3));
+        for (const double offset : {0.5, -0.5}) {
+            const float crease = float(dihedral + offset);
+            INFO("dihedral " << dihedral << ", crease " << crease);
+            for (Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+                const auto field = NormalField::build(mesh.viewWithoutNormals(), {method, {}, crease});
+                // Vertex 0 is corner 0 of face 0 and corner 1 of face 1.
+                const double apart = degreesBetween(field.vertexNormal(0, 0), field.vertexNormal(1, 1));
+                if (offset > 0)
+                    CHECK(apart <= 1e-4);  // smooth: one vertex normal
+                else
+                    CHECK(apart == Approx(dihedral).margin(1e-3));  // hard: each face its own
+            }
+        }
     }
 }

@@ -1,5 +1,6 @@
 // The field is a property of the surface, not of how it is written down: rotating the mesh rotates
-// the normals, and starting a face at another vertex changes nothing.
+// the normals, and starting a face at another vertex, renumbering the vertices or reordering the
+// faces changes nothing.
 
 #include "surfaces.hpp"
 #include "test_support.hpp"
@@ -8,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
+
+#include <numeric>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -54,6 +57,39 @@ TEST_CASE("Invariance: a cyclic permutation of a face's vertices changes nothing
                     const glm::vec2 permutedAt(w[(s + 1) % 3], w[(s + 2) % 3]);
                     worst = std::max(worst, degreesBetween(a.evaluateNormal(f, at), b.evaluateNormal(f, permutedAt)));
                 }
+            CHECK(worst <= 1e-4);
+        }
+}
+
+TEST_CASE("Invariance: renumbering the vertices and reordering the faces changes nothing", "[invariance]") {
+    for (const auto& surface : {suite::torus(48, 12), suite::irregularTorus(24, 8, 3), suite::cube(2)})
+        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN}) {
+            INFO(surface.name << ", " << toString(method));
+            const Mesh& mesh = surface.mesh;
+            // Vertex v becomes newIndex[v] (a fixed stride through all of them); face f becomes
+            // face (n - 1 - f).
+            const std::size_t v = mesh.positions.size(), n = mesh.triangles.size();
+            std::size_t stride = 7;
+            while (std::gcd(stride, v) != 1) ++stride;
+            Mesh renumbered;
+            renumbered.positions.resize(v);
+            std::vector<std::uint32_t> newIndex(v);
+            for (std::size_t i = 0; i < v; ++i) {
+                newIndex[i] = std::uint32_t(i * stride % v);
+                renumbered.positions[newIndex[i]] = mesh.positions[i];
+            }
+            for (std::size_t f = n; f-- > 0;) {
+                const glm::uvec3 t = mesh.triangles[f];
+                renumbered.triangles.push_back({newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]});
+            }
+            const auto a = NormalField::build(mesh.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
+            const auto b = NormalField::build(renumbered.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < a.faceCount(); ++f)
+                for (const glm::vec2 at : test::closedTriangleGrid(4))
+                    worst = std::max(worst, degreesBetween(a.evaluateNormal(f, at),
+                                                           b.evaluateNormal(std::uint32_t(n - 1 - f), at)));
+            // Sums over a fan's faces in another order round differently.
             CHECK(worst <= 1e-4);
         }
 }

@@ -7,16 +7,33 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
+#include <string>
+
 using namespace bsnormal;
 
 TEST_CASE("Suite: vertices lie on their surfaces and the truth there is the exact normal", "[suite]") {
+    // Each surface's implicit equation, written out here (defaults of surfaces.hpp: torus R = 1,
+    // r = 0.35; ellipsoid semi-axes (1, 0.6, 0.35); unit sphere and cylinder).
+    auto residual = [](const std::string& name, const glm::dvec3& p) {
+        const glm::dvec3 axes(1.0, 0.6, 0.35);
+        if (name.find("torus") != std::string::npos)
+            return std::abs(std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.35);
+        if (name.starts_with("ellipsoid")) return std::abs(glm::length(p / axes) - 1.0);
+        if (name.starts_with("cylinder")) return std::abs(std::hypot(p.x, p.y) - 1.0);
+        return std::abs(glm::length(p) - 1.0);  // the spheres
+    };
     for (const auto& s : {suite::uvSphere(32, 16), suite::torus(24, 8), suite::ellipsoid(32, 16), suite::cylinder(24, 8),
                           suite::irregularTorus(24, 8, 3), suite::jitteredIcosphere(2, 5)}) {
         INFO(s.name);
-        double worst = 0.0;
-        for (std::size_t v = 0; v < s.mesh.positions.size(); ++v)
-            worst = std::max(worst, glm::length(s.trueNormal(glm::dvec3(s.mesh.positions[v])) - glm::dvec3(s.mesh.normals[v])));
-        CHECK(worst < 1e-5);
+        double worstNormal = 0.0, worstPosition = 0.0;
+        for (std::size_t v = 0; v < s.mesh.positions.size(); ++v) {
+            const glm::dvec3 p(s.mesh.positions[v]);
+            worstPosition = std::max(worstPosition, residual(s.name, p));
+            worstNormal = std::max(worstNormal, glm::length(s.trueNormal(p) - glm::dvec3(s.mesh.normals[v])));
+        }
+        CHECK(worstPosition < 1e-6);  // float positions
+        CHECK(worstNormal < 1e-5);
     }
 }
 
@@ -71,5 +88,13 @@ TEST_CASE("Suite: uniform face hits are valid and spread over every face", "[sui
         CHECK(h.barycentric.x + h.barycentric.y <= 1.0f);
     }
     for (std::size_t n : perFace) CHECK(double(n) == Approx(2000.0).margin(200.0));  // sd about 42
-    CHECK(suite::uniformFaceHits(10, 100, 3)[42].face == hits[42].face);            // seeded
+    // Seeded: the same arguments give the same hits, another seed others.
+    const auto again = suite::uniformFaceHits(perFace.size(), 20000, 3), other = suite::uniformFaceHits(perFace.size(), 20000, 4);
+    std::size_t same = 0, sameAsOther = 0;
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        same += again[i].face == hits[i].face && again[i].barycentric == hits[i].barycentric;
+        sameAsOther += other[i].barycentric == hits[i].barycentric;
+    }
+    CHECK(same == hits.size());
+    CHECK(sameAsOther == 0);
 }
