@@ -20,12 +20,6 @@ namespace {
 
 constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
 
-glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
-    const auto& t = mesh.triangles[f];
-    const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
-    return glm::normalize(glm::cross(b - a, c - a));
-}
-
 // Every method, every face, a grid over the closed triangle: finite and unit.
 bool allFiniteUnit(const MeshView& view, float crease = 180.0f) {
     for (Method method : kMethods) {
@@ -112,7 +106,7 @@ TEST_CASE("Hard cases: non-manifold and boundary edges", "[hard cases]") {
     // Nothing is smoothed across a non-manifold edge: each page is flat.
     const auto field = NormalField::build(mesh.view());
     for (std::uint32_t f = 0; f < 3; ++f)
-        CHECK(degreesBetween(field.evaluateNormal(f, {0.3f, 0.3f}), faceNormal(mesh, f)) < 1e-4);
+        CHECK(degreesBetween(field.evaluateNormal(f, {0.3f, 0.3f}), test::faceNormal(mesh, f)) < 1e-4);
 }
 
 TEST_CASE("Hard cases: a flipped face stays on its own counter-clockwise side", "[hard cases]") {
@@ -124,7 +118,7 @@ TEST_CASE("Hard cases: a flipped face stays on its own counter-clockwise side", 
             INFO("method " << int(method) << (supplied ? ", supplied normals" : ", computed normals"));
             const auto field = NormalField::build(supplied ? sphere.mesh.view() : sphere.mesh.viewWithoutNormals(),
                                                   {method});
-            const glm::dvec3 ng = faceNormal(sphere.mesh, flipped);
+            const glm::dvec3 ng = test::faceNormal(sphere.mesh, flipped);
             double lowest = 1.0;
             for (const glm::vec2 at : test::closedTriangleGrid(8)) {
                 const glm::vec3 n = field.evaluateNormal(flipped, at);
@@ -202,7 +196,7 @@ TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below t
         for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
             const auto& t = sphere.mesh.triangles[f];
             const glm::vec3 p0 = sphere.mesh.positions[t[0]], p1 = sphere.mesh.positions[t[1]], p2 = sphere.mesh.positions[t[2]];
-            const glm::dvec3 ng = faceNormal(sphere.mesh, f);
+            const glm::dvec3 ng = test::faceNormal(sphere.mesh, f);
             for (int k = 0; k < 3; ++k) {
                 // At a vertex there is nothing to lift.
                 const glm::vec3 at = field.shadowRayOrigin(f, test::cornerBarycentric(k), p0, p1, p2);
@@ -244,7 +238,7 @@ TEST_CASE("Crease angle: an edge half a degree sharper than the threshold is har
         Mesh mesh;
         mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -float(std::cos(a)), -float(std::sin(a))}};
         mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
-        REQUIRE(degreesBetween(faceNormal(mesh, 0), faceNormal(mesh, 1)) == Approx(dihedral).margin(1e-3));
+        REQUIRE(degreesBetween(test::faceNormal(mesh, 0), test::faceNormal(mesh, 1)) == Approx(dihedral).margin(1e-3));
         for (const double offset : {0.5, -0.5}) {
             const float crease = float(dihedral + offset);
             INFO("dihedral " << dihedral << ", crease " << crease);

@@ -167,15 +167,6 @@ TEST_CASE("Real meshes: nefertiti (CRLF, open base, vn) builds with every method
 
 namespace {
 
-// The face's unit geometric normal, in double; zero for a face without one.
-glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
-    const glm::uvec3 t = mesh.triangles[f];
-    const glm::dvec3 p0(mesh.positions[t[0]]), p1(mesh.positions[t[1]]), p2(mesh.positions[t[2]]);
-    const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
-    const double length = glm::length(c);
-    return length > 1e-12 * glm::dot(p1 - p0, p1 - p0) ? c / length : glm::dvec3(0.0);
-}
-
 // Where a blend points below its face, the field lifts it into the face plane (docs/method.md,
 // section 7): the result is then almost perpendicular to the face normal. Such points are the
 // documented exception to interpolation and continuity.
@@ -200,7 +191,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals and is cont
             const NormalField field = NormalField::build(mesh.view(), {method});
             double atCorner = 0.0, jump = 0.0;
             for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
-                const glm::dvec3 ng = faceNormal(mesh, f);
+                const glm::dvec3 ng = test::faceNormal(mesh, f);
                 if (ng == glm::dvec3(0.0)) continue;
                 for (int k = 0; k < 3; ++k) {
                     const glm::vec3 n = field.evaluateNormal(f, test::cornerBarycentric(k));
@@ -212,7 +203,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals and is cont
                 }
             }
             for (const auto& e : edges) {
-                const glm::dvec3 n0 = faceNormal(mesh, e.face[0]), n1 = faceNormal(mesh, e.face[1]);
+                const glm::dvec3 n0 = test::faceNormal(mesh, e.face[0]), n1 = test::faceNormal(mesh, e.face[1]);
                 if (n0 == glm::dvec3(0.0) || n1 == glm::dvec3(0.0)) continue;
                 ++checkedEdges;
                 for (float t = 0.0f; t <= 1.0f; t += 0.125f) {

@@ -22,6 +22,16 @@ inline double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
 }
 
+/// A face's unit geometric normal (counter-clockwise side), in double; zero for a face with no
+/// normal of its own (its cross product vanishes to within 1e-12 of its first edge squared).
+inline glm::dvec3 faceNormal(const Mesh& mesh, std::uint32_t f) {
+    const glm::uvec3 t = mesh.triangles[f];
+    const glm::dvec3 p0(mesh.positions[t[0]]), p1(mesh.positions[t[1]]), p2(mesh.positions[t[2]]);
+    const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
+    const double length = glm::length(c);
+    return length > 1e-12 * glm::dot(p1 - p0, p1 - p0) ? c / length : glm::dvec3(0.0);
+}
+
 /// Barycentric (u, v) of corner k of a face: the weights of its second and third vertex.
 inline glm::vec2 cornerBarycentric(int k) {
     return k == 0 ? glm::vec2(0.0f) : (k == 1 ? glm::vec2(1.0f, 0.0f) : glm::vec2(0.0f, 1.0f));
