@@ -11,6 +11,7 @@ add_executable(bsnormal_tests
     api/normal_field_hard_cases_test.cpp
     api/normal_field_invariance_test.cpp
     api/normal_field_formulas_test.cpp
+    api/normal_field_ownership_test.cpp
     api/load_mesh_test.cpp
     api/real_meshes_test.cpp
     api/concurrency_test.cpp)

@@ -85,7 +85,8 @@ public:
     std::size_t memoryBytes() const noexcept;
     Method method() const noexcept;
 
-    /// An empty field: faceCount() == 0, nothing may be evaluated.
+    /// An empty field: faceCount() == 0, nothing may be evaluated. A copy owns its own storage;
+    /// a moved-from field is empty.
     NormalField() noexcept;
     NormalField(const NormalField& other);
     NormalField(NormalField&& other) noexcept;

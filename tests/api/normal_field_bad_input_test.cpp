@@ -4,6 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/mman.h>
+
+#include <cstdint>
 #include <limits>
 
 using namespace bsnormal;
@@ -43,6 +46,22 @@ TEST_CASE("build: an index out of range names its triangle", "[bad input]") {
     CHECK_THROWS_WITH(NormalField::build(q.view()), Contains("triangle 1") && Contains("vertex 4") && Contains("4 vertices"));
     q.triangles[1] = {0, 2, 0xffffffffu};
     CHECK_THROWS_WITH(NormalField::build(q.view()), Contains("triangle 1"));
+}
+
+TEST_CASE("build: 2^32 triangles are rejected before any is read", "[bad input]") {
+    // 2^32 triangles are 48 GiB: the array is address space only (anonymous, read-only, not
+    // reserved), which reads as zeros if touched. A build that read it before rejecting the count
+    // would take minutes; the count check comes first.
+    const std::size_t count = std::size_t(std::numeric_limits<std::uint32_t>::max()) + 1;
+    const std::size_t bytes = count * sizeof(glm::uvec3);
+    void* memory = mmap(nullptr, bytes, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    INFO("mmap of 48 GiB of address space (fails under a ulimit -v)");
+    REQUIRE(memory != MAP_FAILED);
+    const std::span<const glm::uvec3> triangles(static_cast<const glm::uvec3*>(memory), count);
+    const std::vector<glm::vec3> positions{{0, 0, 0}};
+    CHECK_THROWS_WITH(NormalField::build({positions, triangles}),
+                      Contains("4294967296 triangles") && Contains("at most 4294967295"));
+    munmap(memory, bytes);
 }
 
 TEST_CASE("build: normals of another size than positions", "[bad input]") {

@@ -10,8 +10,10 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -72,13 +74,36 @@ TEST_CASE("Hard cases: zero-area triangles are valid and evaluate finite", "[har
     CHECK(worst <= 1e-4);
 }
 
-TEST_CASE("Hard cases: slivers keep their own geometric normal", "[hard cases]") {
-    Mesh mesh;
-    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1e-6f, 0}, {0.5f, -1.0f, 0.2f}};
-    mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
-    CHECK(allFiniteUnit(mesh.view()));
-    const auto flat = NormalField::build(mesh.view(), {Method::Flat});
-    CHECK(degreesBetween(flat.evaluateNormal(0, {0.2f, 0.2f}), {0, 0, 1}) < 1e-3);
+TEST_CASE("Hard cases: slivers keep their own geometric normal, far from the origin and tilted", "[hard cases]") {
+    // A sliver of height `thin` (relative to its unit base) on a strip of ordinary faces, in a
+    // tilted frame and at an offset, so that its edges' float cross product is not exact: its
+    // normal comes from the double-precision one, every method stays on its side.
+    const glm::dvec3 x = glm::normalize(glm::dvec3(0.8, 0.36, 0.48)), y = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), x));
+    for (const double thin : {1e-2, 1e-4, 1e-6})
+        for (const double offset : {0.0, 1e3}) {
+            INFO("height " << thin << ", offset " << offset);
+            auto at = [&](double u, double v, double w) {
+                return glm::vec3(glm::dvec3(offset, 0.5 * offset, 0.0) + u * x + v * y + w * glm::cross(x, y));
+            };
+            Mesh mesh;
+            mesh.positions = {at(0, 0, 0), at(1, 0, 0), at(0.5, thin, 0), at(0.5, -1, 0.2), at(0.5, 1, 0.3)};
+            mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {2, 1, 4}, {0, 2, 4}};
+            const glm::dvec3 sliver = test::faceNormal(mesh, 0);
+            REQUIRE(glm::length(sliver) > 0.5);  // not degenerate by the library's 1e-12 rule
+            CHECK(allFiniteUnit(mesh.view()));
+            for (Method method : kMethods) {
+                INFO(toString(method));
+                const auto field = NormalField::build(mesh.viewWithoutNormals(), {method});
+                double worstFlat = 0.0, lowest = 1.0;
+                for (const glm::vec2 uv : test::closedTriangleGrid(6)) {
+                    const glm::dvec3 n(field.evaluateNormal(0, uv));
+                    worstFlat = std::max(worstFlat, degreesBetween(n, sliver));
+                    lowest = std::min(lowest, glm::dot(n, sliver));
+                }
+                if (method == Method::Flat) CHECK(worstFlat <= 1e-4);  // float rounding of the result only
+                CHECK(lowest >= -1e-6);
+            }
+        }
 }
 
 TEST_CASE("Hard cases: a fin whose face normals cancel falls back to its face normals", "[hard cases]") {
@@ -97,16 +122,25 @@ TEST_CASE("Hard cases: a fin whose face normals cancel falls back to its face no
     }
 }
 
-TEST_CASE("Hard cases: non-manifold and boundary edges", "[hard cases]") {
-    // Three faces on edge 0-1 (a book with three pages), each page also has boundary edges.
+TEST_CASE("Hard cases: nothing is smoothed across a non-manifold edge: every page of a book is flat",
+          "[hard cases]") {
+    // Three faces on edge 0-1 (a book with three pages), each page also has boundary edges: each
+    // corner is a fan of its own, so every method and weighting gives each page its face normal
+    // (to float rounding in the kernels: PN's reaches 2.5e-4 degrees).
     Mesh mesh;
     mesh.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5f}, {-0.5f, 0.8f, 0.5f}, {-0.5f, -0.8f, 0.5f}};
     mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
     CHECK(allFiniteUnit(mesh.view()));
-    // Nothing is smoothed across a non-manifold edge: each page is flat.
-    const auto field = NormalField::build(mesh.view());
-    for (std::uint32_t f = 0; f < 3; ++f)
-        CHECK(degreesBetween(field.evaluateNormal(f, {0.3f, 0.3f}), test::faceNormal(mesh, f)) < 1e-4);
+    for (Method method : kMethods)
+        for (VertexWeighting weighting : {VertexWeighting::Uniform, VertexWeighting::Area, VertexWeighting::Angle}) {
+            INFO(toString(method) << ", " << toString(weighting));
+            const auto field = NormalField::build(mesh.view(), {method, weighting});
+            double worst = 0.0;
+            for (std::uint32_t f = 0; f < 3; ++f)
+                for (const glm::vec2 uv : test::closedTriangleGrid(6))
+                    worst = std::max(worst, degreesBetween(field.evaluateNormal(f, uv), test::faceNormal(mesh, f)));
+            CHECK(worst <= 1e-3);
+        }
 }
 
 TEST_CASE("Hard cases: a flipped face stays on its own counter-clockwise side", "[hard cases]") {
@@ -253,4 +287,60 @@ TEST_CASE("Crease angle: an edge half a degree sharper than the threshold is har
             }
         }
     }
+}
+
+TEST_CASE("Crease angle with supplied normals: decides the hard edges of the detail, splits no normal",
+          "[hard cases][creases]") {
+    // A roof: two curved sheets meeting at a ridge along y with a 40-degree dihedral, one
+    // supplied normal per vertex (smooth across the ridge). docs/method.md, section 2: the crease
+    // angle cannot split a supplied normal, but it still decides which edges are hard for the
+    // edge detail, so BSpline's stencils stop at a hard ridge and Phong and PN do not change.
+    const double slope = std::tan(20.0 * std::numbers::pi / 180.0);
+    Mesh mesh;
+    const int n = 6;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const double px = -1.0 + 2.0 * i / n, py = -1.0 + 2.0 * j / n;
+            mesh.positions.push_back(glm::vec3(px, py, -slope * std::abs(px) + 0.1 * py * py));
+            mesh.normals.push_back(glm::normalize(glm::vec3(0.3 * px, -0.2 * py, 1.0)));
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            // Split each quad along the diagonal that keeps the ridge (x = 0) an edge line.
+            if (i < n / 2) mesh.triangles.insert(mesh.triangles.end(), {{a, b, d}, {b, c, d}});
+            else mesh.triangles.insert(mesh.triangles.end(), {{a, b, c}, {a, c, d}});
+        }
+    auto values = [&](Method method, float crease) {
+        const auto field = NormalField::build(mesh.view(), {method, {}, crease});
+        std::vector<glm::vec3> normals;
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+            for (int k = 0; k < 3; ++k)  // the supplied normal at every corner, whatever the crease
+                CHECK(degreesBetween(field.vertexNormal(f, k), mesh.normals[mesh.triangles[f][k]]) <= 1e-5);
+            for (const glm::vec2 uv : test::closedTriangleGrid(4)) normals.push_back(field.evaluateNormal(f, uv));
+        }
+        return normals;
+    };
+    for (Method method : {Method::Phong, Method::PN}) {
+        INFO(toString(method));
+        CHECK(values(method, 30.0f) == values(method, 180.0f));
+    }
+    // The ridge is smooth at 45 degrees (40 < 45): the same field as at 180; hard at 30.
+    const auto smooth = values(Method::BSpline, 180.0f);
+    CHECK(values(Method::BSpline, 45.0f) == smooth);
+    // Only the stencils of edges that end on the ridge change: faces with a ridge vertex differ
+    // by far more than rounding; the others only by the 16-bit storage of their details, whose
+    // scale is shared by the whole field (docs/method.md, section 7; measured 2.7e-5 degrees).
+    const auto hard = values(Method::BSpline, 30.0f);
+    REQUIRE(hard.size() == smooth.size());
+    const std::size_t perFace = test::closedTriangleGrid(4).size();
+    double nearRidge = 0.0, awayFromRidge = 0.0;
+    for (std::size_t i = 0; i < hard.size(); ++i) {
+        const glm::uvec3 t = mesh.triangles[i / perFace];
+        const bool touchesRidge = t[0] % (n + 1) == n / 2 || t[1] % (n + 1) == n / 2 || t[2] % (n + 1) == n / 2;
+        double& largest = touchesRidge ? nearRidge : awayFromRidge;
+        largest = std::max(largest, degreesBetween(hard[i], smooth[i]));
+    }
+    CHECK(nearRidge > 1e-2);
+    CHECK(awayFromRidge <= 1e-4);
 }

@@ -126,7 +126,8 @@ TEST_CASE("BSpline: reproduces a quadratic normal field on a regular planar latt
     CHECK(worstPhong > 1e-2);  // the field is far from linear: the check above has teeth
 }
 
-TEST_CASE("Every method: finite unit normals in the closed triangle and 1e-6 outside it", "[properties]") {
+TEST_CASE("Every method: finite unit normals on the counter-clockwise side, in the closed triangle and 1e-6 outside it",
+          "[properties]") {
     std::vector<glm::vec2> points = test::closedTriangleGrid(16);
     const float e = 1e-6f;
     for (glm::vec2 outside : {glm::vec2(-e, 0.5f), glm::vec2(0.5f, -e), glm::vec2(0.5f + e, 0.5f + e),
@@ -139,9 +140,17 @@ TEST_CASE("Every method: finite unit normals in the closed triangle and 1e-6 out
                 const auto field = NormalField::build(supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals(),
                                                       {method, {}, surface.creaseAngleDegrees});
                 bool allUnit = true;
-                for (std::uint32_t f = 0; f < field.faceCount(); ++f)
-                    for (const glm::vec2 at : points) allUnit = allUnit && test::isUnit(field.evaluateNormal(f, at));
+                double lowest = 1.0;  // the smallest cosine to the face's own normal
+                for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
+                    const glm::dvec3 ng = test::faceNormal(surface.mesh, f);
+                    for (const glm::vec2 at : points) {
+                        const glm::vec3 n = field.evaluateNormal(f, at);
+                        allUnit = allUnit && test::isUnit(n);
+                        lowest = std::min(lowest, glm::dot(glm::dvec3(n), ng));
+                    }
+                }
                 CHECK(allUnit);
+                CHECK(lowest >= -1e-6);
             }
 }
 
@@ -166,7 +175,7 @@ TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex 
         }
 }
 
-TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit, in any order", "[batch]") {
+TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit in any order, and an empty batch writes nothing", "[batch]") {
     suite::Surface sphere = suite::uvSphere(16, 8);
     std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);  // a clamped face
     std::uint64_t seed = 11;
@@ -187,6 +196,10 @@ TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit, in any order", "[
                     CHECK(differing == 0);
                 }
             }
-    const NormalField empty;
-    empty.evaluateNormals({}, {});  // an empty batch on an empty field is fine
+    // An empty batch writes nothing, on a built field and on an empty one.
+    const glm::vec3 sentinel(7.0f);
+    std::vector<glm::vec3> untouched(1, sentinel);
+    NormalField::build(suite::icosphere(1).mesh.view()).evaluateNormals({}, std::span(untouched).first(0));
+    NormalField().evaluateNormals({}, std::span(untouched).first(0));
+    CHECK(untouched[0] == sentinel);
 }
