@@ -32,11 +32,25 @@ stage() {  # ends the previous stage with its time, names the next
 all_parts=(-DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=ON -DBSNORMAL_BUILD_TOOLS=ON
            -DBSNORMAL_BUILD_EXAMPLES=ON -DBSNORMAL_WARNINGS_AS_ERRORS=ON)
 
+# Every Catch2 test case defined in the sources is one CTest entry (each runs with -w NoTests, so
+# an entry that matches no case fails); the others are the package and bsn-render smoke tests.
+check_test_count() {
+    local defined registered
+    defined=$(cd "$root" && grep -rhE '^\s*TEST_CASE\(' tests tools/tests examples/render/tests | wc -l)
+    registered=$(ctest --test-dir "$1" -N | grep -E 'Test +#' | grep -cvE ': (package\.|render\.bsn-render\.)')
+    if [ "$defined" != "$registered" ]; then
+        echo "check.sh: $defined TEST_CASEs in the sources but $registered Catch2 entries in CTest" >&2
+        exit 1
+    fi
+    echo "== $defined Catch2 test cases defined, $registered registered"
+}
+
 if ((quick)); then
     build=${1:-$root/build/quick}
     "$root/scripts/install-dependencies.sh"
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
     cmake --build "$build" -j "$jobs"
+    check_test_count "$build"
     ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
     echo "== quick check passed in ${SECONDS} s"
     exit 0
@@ -83,6 +97,7 @@ for prefix in package internal tools render; do
     ctest --test-dir "$build" -N -R "^$prefix\." | grep -q "Total Tests: [1-9]" ||
         { echo "check.sh: no $prefix.* tests registered" >&2; exit 1; }
 done
+check_test_count "$build"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
 "$build/tools/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
