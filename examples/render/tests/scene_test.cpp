@@ -170,11 +170,88 @@ TEST_CASE("built-in scenes: the default scene and the stage parse", "[scene]") {
     CHECK(stage.materials[stage.objects[1].material].name == "model");
 }
 
-TEST_CASE("the shipped scene files parse", "[scene]") {
+TEST_CASE("the shipped scene files parse to what they write: objects, lights, camera, materials", "[scene]") {
     const std::filesystem::path dir = std::filesystem::path(__FILE__).parent_path().parent_path() / "scenes";
-    for (const char* name : {"default.scene", "example.scene", "terminator.scene"}) {
+    auto load = [&](const char* name) {
         INFO(name);
-        CHECK_NOTHROW(loadSceneFile(dir / name));
+        Scene s;
+        REQUIRE_NOTHROW(s = loadSceneFile(dir / name));
+        return s;
+    };
+    auto materialOf = [](const Scene& s, std::size_t object) { return s.materials.at(s.objects.at(object).material).name; };
+
+    SECTION("default.scene: plane, ball, the Monkey's file and torus under two lights") {
+        const Scene s = load("default.scene");
+        CHECK(s.camera.position == glm::vec3(0.f, -11.8f, 4.6f));
+        CHECK(s.camera.fovDegrees == 30.f);
+        CHECK(s.bounces == 1);
+        REQUIRE(s.lights.size() == 2);
+        CHECK(s.lights[0].intensity == glm::vec3(10.f));
+        CHECK(s.lights[1].intensity == glm::vec3(3.5f, 3.5f, 4.f));
+        CHECK(s.materials.size() == 5);  // the default one, floor, red, gold, blue
+        REQUIRE(s.objects.size() == 4);
+        CHECK(s.objects[0].mesh.name == "plane");
+        CHECK(s.objects[0].method == ShadingMethod{bsnormal::Method::Flat, 0});
+        CHECK(materialOf(s, 0) == "floor");
+        CHECK(s.objects[1].mesh.name == "ball");
+        CHECK(materialOf(s, 1) == "red");
+        CHECK(s.objects[2].mesh.kind == MeshSource::Kind::File);
+        CHECK(s.objects[2].mesh.path.filename() == "suzanne.obj");
+        CHECK(s.objects[2].up == UpAxis::Y);
+        CHECK(s.objects[2].fit);
+        CHECK(materialOf(s, 2) == "blue");
+        CHECK(s.objects[3].mesh.name == "torus");
+        CHECK(materialOf(s, 3) == "gold");
+        // The built-in default scene is this file compiled in.
+        const Scene builtIn = defaultScene();
+        CHECK(builtIn.objects.size() == s.objects.size());
+        CHECK(builtIn.lights.size() == s.lights.size());
+        CHECK(builtIn.camera.position == s.camera.position);
     }
-    CHECK(loadSceneFile(dir / "default.scene").objects.size() == defaultScene().objects.size());
+    SECTION("example.scene: six objects, a mirror, two bounces") {
+        const Scene s = load("example.scene");
+        CHECK(s.camera.position == glm::vec3(1.5f, -9.f, 4.2f));
+        CHECK(s.camera.fovDegrees == 32.f);
+        CHECK(s.ambient == glm::vec3(0.9f, 0.9f, 1.f));
+        CHECK(s.bounces == 2);
+        REQUIRE(s.lights.size() == 2);
+        CHECK(s.lights[1].intensity == glm::vec3(3.f, 2.6f, 2.2f));
+        REQUIRE(s.materials.size() == 4);  // the default one (redefined), mirror, teal, plum
+        CHECK(s.materials[0].color == glm::vec3(0.7f));
+        CHECK(s.materials[1].reflect == 0.8f);
+        REQUIRE(s.objects.size() == 6);
+        CHECK(s.objects[0].mesh.name == "plane");
+        CHECK(s.objects[0].material == 0);
+        CHECK(materialOf(s, 1) == "mirror");
+        CHECK(s.objects[2].mesh.name == "cone");
+        CHECK(s.objects[3].mesh.name == "icosphere");
+        CHECK(s.objects[4].mesh.name == "torus");
+        CHECK(s.objects[4].creaseDegrees == 180.f);
+        CHECK(s.objects[5].mesh.path.filename() == "suzanne.obj");
+        CHECK(s.objects[5].mesh.fileNormals);
+    }
+    SECTION("terminator.scene: two coarse spheres on a floor, one light from the side, no bounce") {
+        const Scene s = load("terminator.scene");
+        CHECK(s.camera.fovDegrees == 28.f);
+        CHECK(s.bounces == 0);
+        REQUIRE(s.lights.size() == 1);
+        CHECK(s.lights[0].position == glm::vec3(6.f, -1.5f, 2.5f));
+        CHECK(s.materials.size() == 3);
+        REQUIRE(s.objects.size() == 3);
+        CHECK(s.objects[0].mesh.name == "plane");
+        CHECK(s.objects[1].mesh.name == "icosphere");
+        CHECK(s.objects[2].mesh.name == "ball");
+        CHECK(materialOf(s, 2) == "white");
+    }
+    SECTION("stage.scene: only the floor, two lights and the material 'model' for the object added to it") {
+        const Scene s = load("stage.scene");
+        CHECK(s.camera.position == glm::vec3(0.f, -4.4f, 2.3f));
+        CHECK(s.camera.fovDegrees == 31.f);
+        CHECK(s.lights.size() == 2);
+        REQUIRE(s.materials.size() == 3);
+        CHECK(s.materials[2].name == "model");
+        REQUIRE(s.objects.size() == 1);
+        CHECK(s.objects[0].mesh.name == "plane");
+        CHECK(materialOf(s, 0) == "floor");
+    }
 }
