@@ -65,16 +65,29 @@ if(BSNORMAL_WITH_TESTS)
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
     catch_discover_tests(bsn_render_tests TEST_PREFIX "render." EXTRA_ARGS -w NoTests)
 
+    # Decodes the smoke tests' pictures for render_smoke.cmake: size, colours, content, differences.
+    add_executable(bsn_render_png_stats tests/png_stats.cpp)
+    target_include_directories(bsn_render_png_stats SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+    target_compile_features(bsn_render_png_stats PRIVATE cxx_std_20)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+        target_compile_options(bsn_render_png_stats PRIVATE ${BSNORMAL_WARNINGS})
+    endif()
+
     # One run of bsn-render, checked by tests/render_smoke.cmake (its header lists the checks):
-    #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [CHECKS -DEXPECT_...=value ...])
+    #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [CHECKS -DEXPECT_...=value ...] [FAILS_WITH regex])
+    # FAILS_WITH: the checks must fail with this message (a test of the checks themselves).
     function(bsn_render_test name args)
-        cmake_parse_arguments(TEST "" "PROGRAM" "CHECKS" ${ARGN})
+        cmake_parse_arguments(TEST "" "PROGRAM;FAILS_WITH" "CHECKS" ${ARGN})
         if(NOT TEST_PROGRAM)
             set(TEST_PROGRAM $<TARGET_FILE:bsn-render>)
         endif()
         add_test(NAME render.bsn-render.${name}
             COMMAND ${CMAKE_COMMAND} -DPROGRAM=${TEST_PROGRAM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-${name}.png
-                    "-DARGS=${args}" ${TEST_CHECKS} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+                    -DSTATS=$<TARGET_FILE:bsn_render_png_stats> "-DARGS=${args}" ${TEST_CHECKS}
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/render_smoke.cmake)
+        if(TEST_FAILS_WITH)
+            set_tests_properties(render.bsn-render.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${TEST_FAILS_WITH}")
+        endif()
     endfunction()
 
     # The program itself: a tiny picture of the default scene with each method.
@@ -97,6 +110,9 @@ if(BSNORMAL_WITH_TESTS)
                         CHECKS -DEXPECT_FILE=${installed_prefix}/${INSTALLED_DATA_DIR}/models/suzanne.obj)
         set_tests_properties(render.bsn-render.installed PROPERTIES FIXTURES_REQUIRED bsnormal_installed)
     endif()
+    # The picture checks bite: an all-black picture has no content, a picture is not unlike itself.
+    bsn_render_test(content_check_rejects_a_black_picture "--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/black.scene;--size;64x48"
+                    FAILS_WITH "has[ \n]+no[ \n]+content:[ \n]+0\\.0000[ \n]+of[ \n]+its[ \n]+pixels")  # CMake wraps messages
     # Errors: a clear message on stderr and a non-zero exit, no picture.
     bsn_render_test(bad_scene_file "--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
                     CHECKS "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'")

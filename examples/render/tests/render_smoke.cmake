@@ -1,9 +1,33 @@
 # Runs bsn-render once and checks what a user and the paper-table script rely on.
 #   -DPROGRAM=path -DOUT=file.png -DARGS=a;b;c    (--out OUT --quiet are added)
+#   -DSTATS=path: tests/png_stats.cpp (bsn_render_png_stats), which decodes the pictures; needed
+#     unless EXPECT_ERROR is given
 #   -DEXPECT_PICTURES=N  (default 1): lines "method=..." on stdout
-#   -DEXPECT_WIDTH=W -DEXPECT_HEIGHT=H  (default: from --size in ARGS, or none)
+#   -DEXPECT_WIDTH=W -DEXPECT_HEIGHT=H  (default: from --size in ARGS, or none): the size of the
+#     decoded picture
 #   -DEXPECT_ERROR=text: the run must fail, print text on stderr and write no file
 #   -DEXPECT_FILE=path: a file the program needs (an installed data file) must exist
+#   -DMIN_CONTENT=F -DMIN_COLOURS=N: the content thresholds (defaults below)
+# Every run that succeeds: exit 0, the last line of stdout "render_s=<seconds> peak_mb=<MiB>",
+# EXPECT_PICTURES lines "method=", a file OUT with a PNG signature that decodes, and content in
+# each picture written: at least MIN_CONTENT of its pixels not of its most frequent colour and at
+# least MIN_COLOURS distinct colours (an all-black or uniform picture fails).
+#
+# The thresholds' defaults, from the smoke tests' real renders (64x48 pictures or panels unless
+# said) with margin:
+#   content: 0.708 to 0.889 measured (0.725 at 32x24)               MIN_CONTENT   0.35
+#   colours: 864 to 1367 measured (466 at 32x24; a black picture 1)  MIN_COLOURS   100
+set(defaults MIN_CONTENT 0.35 MIN_COLOURS 100)
+while(defaults)
+    list(POP_FRONT defaults key value)
+    if(NOT DEFINED ${key})
+        set(${key} ${value})
+    endif()
+endwhile()
+
+if(NOT DEFINED EXPECT_ERROR AND NOT DEFINED STATS)
+    message(FATAL_ERROR "-DSTATS=<path of bsn_render_png_stats> is needed to check the picture")
+endif()
 if(DEFINED EXPECT_FILE AND NOT EXISTS ${EXPECT_FILE})
     message(FATAL_ERROR "missing ${EXPECT_FILE}")
 endif()
@@ -42,24 +66,43 @@ if(NOT n EQUAL EXPECT_PICTURES)
     message(FATAL_ERROR "expected ${EXPECT_PICTURES} 'method=' lines, got ${n}:\n${out}")
 endif()
 
-if(NOT EXISTS ${OUT})
-    message(FATAL_ERROR "no picture at ${OUT}")
-endif()
-file(READ ${OUT} signature LIMIT 8 HEX)
-if(NOT signature STREQUAL "89504e470d0a1a0a")
-    message(FATAL_ERROR "${OUT} is not a PNG file (starts with ${signature})")
-endif()
+# Decodes a picture (or, given two, also their difference) into <prefix>_<key>.
+function(png_stats prefix)
+    execute_process(COMMAND ${STATS} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT status EQUAL 0)
+        message(FATAL_ERROR "${STATS} ${ARGN} exited with ${status}:\n${err}")
+    endif()
+    string(REGEX MATCHALL "[a-z_]+=[^\n]*" pairs "${out}")
+    foreach(pair IN LISTS pairs)
+        string(REGEX MATCH "^([a-z_]+)=(.*)$" _ "${pair}")
+        set(${prefix}_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}" PARENT_SCOPE)
+    endforeach()
+endfunction()
+
+function(check_picture file)
+    if(NOT EXISTS ${file})
+        message(FATAL_ERROR "no picture at ${file}")
+    endif()
+    file(READ ${file} signature LIMIT 8 HEX)
+    if(NOT signature STREQUAL "89504e470d0a1a0a")
+        message(FATAL_ERROR "${file} is not a PNG file (starts with ${signature})")
+    endif()
+    png_stats(png ${file})
+    if(png_content LESS MIN_CONTENT OR png_colours LESS MIN_COLOURS)
+        message(FATAL_ERROR "${file} has no content: ${png_content} of its pixels differ from its most frequent colour "
+                            "(${png_background}; at least ${MIN_CONTENT} expected), ${png_colours} distinct colours "
+                            "(at least ${MIN_COLOURS} expected)")
+    endif()
+    set(width ${png_width} PARENT_SCOPE)
+    set(height ${png_height} PARENT_SCOPE)
+endfunction()
+
+check_picture(${OUT})
 if(NOT DEFINED EXPECT_WIDTH AND ARGS MATCHES "--size;([0-9]+)x([0-9]+)")
     set(EXPECT_WIDTH ${CMAKE_MATCH_1})
     set(EXPECT_HEIGHT ${CMAKE_MATCH_2})
 endif()
-if(DEFINED EXPECT_WIDTH)
-    file(READ ${OUT} ihdr OFFSET 16 LIMIT 8 HEX)   # IHDR: width and height, big-endian
-    string(SUBSTRING "${ihdr}" 0 8 w)
-    string(SUBSTRING "${ihdr}" 8 8 h)
-    math(EXPR w "0x${w}")
-    math(EXPR h "0x${h}")
-    if(NOT w EQUAL EXPECT_WIDTH OR NOT h EQUAL EXPECT_HEIGHT)
-        message(FATAL_ERROR "${OUT} is ${w}x${h}, expected ${EXPECT_WIDTH}x${EXPECT_HEIGHT}")
-    endif()
+if(DEFINED EXPECT_WIDTH AND (NOT width EQUAL EXPECT_WIDTH OR NOT height EQUAL EXPECT_HEIGHT))
+    message(FATAL_ERROR "${OUT} is ${width}x${height}, expected ${EXPECT_WIDTH}x${EXPECT_HEIGHT}")
 endif()
+
