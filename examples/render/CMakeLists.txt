@@ -74,10 +74,16 @@ if(BSNORMAL_WITH_TESTS)
     endif()
 
     # One run of bsn-render, checked by tests/render_smoke.cmake (its header lists the checks):
-    #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [CHECKS -DEXPECT_...=value ...] [FAILS_WITH regex])
+    #   bsn_render_test(NAME "ARG;ARG;..." [PROGRAM path] [DIFFERENT_FROM ARG ARG ...] [CHECKS -DEXPECT_...=value ...]
+    #                   [FAILS_WITH regex])
+    # DIFFERENT_FROM: the arguments of a second run whose picture must differ from the first's.
     # FAILS_WITH: the checks must fail with this message (a test of the checks themselves).
     function(bsn_render_test name args)
-        cmake_parse_arguments(TEST "" "PROGRAM;FAILS_WITH" "CHECKS" ${ARGN})
+        cmake_parse_arguments(TEST "" "PROGRAM;FAILS_WITH" "DIFFERENT_FROM;CHECKS" ${ARGN})
+        if(TEST_DIFFERENT_FROM)
+            string(REPLACE ";" "\\;" different_from "${TEST_DIFFERENT_FROM}")  # one argument: a;b;c
+            list(APPEND TEST_CHECKS "-DDIFFERENT_FROM=${different_from}")
+        endif()
         if(NOT TEST_PROGRAM)
             set(TEST_PROGRAM $<TARGET_FILE:bsn-render>)
         endif()
@@ -95,6 +101,13 @@ if(BSNORMAL_WITH_TESTS)
         string(REPLACE ":" "" name ${method})
         bsn_render_test(${name} "--method;${method};--size;64x48")
     endforeach()
+    # Smooth shading is not flat shading (the floor is flat in both), and B-spline normals are not
+    # Phong's: measured 0.105 of the pixels differing, by 0.367 on average, hence the lower
+    # thresholds 0.03 and 0.1.
+    bsn_render_test(bspline_shades_unlike_flat "--method;bspline;--size;64x48" DIFFERENT_FROM --method flat --size 64x48)
+    bsn_render_test(phong_shades_unlike_flat "--method;phong;--size;64x48" DIFFERENT_FROM --method flat --size 64x48)
+    bsn_render_test(bspline_shades_unlike_phong "--method;bspline;--size;64x48" DIFFERENT_FROM --method phong --size 64x48
+                    CHECKS -DMIN_DIFFERING=0.03 -DMIN_MEAN_DIFF=0.1)
     bsn_render_test(compare "--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
                     CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
     bsn_render_test(example_scene "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48")
@@ -110,9 +123,11 @@ if(BSNORMAL_WITH_TESTS)
                         CHECKS -DEXPECT_FILE=${installed_prefix}/${INSTALLED_DATA_DIR}/models/suzanne.obj)
         set_tests_properties(render.bsn-render.installed PROPERTIES FIXTURES_REQUIRED bsnormal_installed)
     endif()
-    # The picture checks bite: an all-black picture has no content, a picture is not unlike itself.
+    # The picture checks bite: they fail an all-black picture, and a picture compared with itself.
     bsn_render_test(content_check_rejects_a_black_picture "--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/black.scene;--size;64x48"
                     FAILS_WITH "has[ \n]+no[ \n]+content:[ \n]+0\\.0000[ \n]+of[ \n]+its[ \n]+pixels")  # CMake wraps messages
+    bsn_render_test(difference_check_rejects_the_same_picture "--method;flat;--size;64x48" DIFFERENT_FROM --method flat --size 64x48
+                    FAILS_WITH "differs[ \n]+too[ \n]+little[ \n]+from[ \n]+the[ \n]+picture")
     # Errors: a clear message on stderr and a non-zero exit, no picture.
     bsn_render_test(bad_scene_file "--scene;${CMAKE_CURRENT_SOURCE_DIR}/tests/bad.scene"
                     CHECKS "-DEXPECT_ERROR=bad.scene:3: light: unknown key 'colour'")

@@ -8,16 +8,25 @@
 #   -DEXPECT_ERROR=text: the run must fail, print text on stderr and write no file
 #   -DEXPECT_FILE=path: a file the program needs (an installed data file) must exist
 #   -DMIN_CONTENT=F -DMIN_COLOURS=N: the content thresholds (defaults below)
+#   -DDIFFERENT_FROM=a;b;c: a second run with these arguments (--out OUT-other.png --quiet) must
+#     succeed and write a picture of OUT's size that differs from OUT in at least MIN_DIFFERING of
+#     the pixels and by a mean absolute difference (over pixels and channels, in 8-bit steps) of at
+#     least MIN_MEAN_DIFF (-DMIN_DIFFERING=F -DMIN_MEAN_DIFF=D, defaults below)
 # Every run that succeeds: exit 0, the last line of stdout "render_s=<seconds> peak_mb=<MiB>",
 # EXPECT_PICTURES lines "method=", a file OUT with a PNG signature that decodes, and content in
-# each picture written: at least MIN_CONTENT of its pixels not of its most frequent colour and at
-# least MIN_COLOURS distinct colours (an all-black or uniform picture fails).
+# each picture written (OUT, and OUT-other.png with DIFFERENT_FROM): at least MIN_CONTENT of its
+# pixels not of its most frequent colour and at least MIN_COLOURS distinct colours (an all-black
+# or uniform picture fails).
 #
 # The thresholds' defaults, from the smoke tests' real renders (64x48 pictures or panels unless
 # said) with margin:
 #   content: 0.708 to 0.889 measured (0.725 at 32x24)               MIN_CONTENT   0.35
 #   colours: 864 to 1367 measured (466 at 32x24; a black picture 1)  MIN_COLOURS   100
-set(defaults MIN_CONTENT 0.35 MIN_COLOURS 100)
+#   each smooth method (phong, bspline, pn, subdiv:1) against flat in the default scene (flat
+#   against itself: 0 and 0, the renders are deterministic):
+#     pixels differing 0.250 to 0.253                                 MIN_DIFFERING 0.10
+#     mean absolute difference 1.36 to 1.76                           MIN_MEAN_DIFF 0.5
+set(defaults MIN_CONTENT 0.35 MIN_COLOURS 100 MIN_DIFFERING 0.10 MIN_MEAN_DIFF 0.5)
 while(defaults)
     list(POP_FRONT defaults key value)
     if(NOT DEFINED ${key})
@@ -66,7 +75,7 @@ if(NOT n EQUAL EXPECT_PICTURES)
     message(FATAL_ERROR "expected ${EXPECT_PICTURES} 'method=' lines, got ${n}:\n${out}")
 endif()
 
-# Decodes a picture (or, given two, also their difference) into <prefix>_<key>.
+# Decodes the pictures (and the second one's difference from the first) into <prefix>_<key>.
 function(png_stats prefix)
     execute_process(COMMAND ${STATS} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
     if(NOT status EQUAL 0)
@@ -106,3 +115,20 @@ if(DEFINED EXPECT_WIDTH AND (NOT width EQUAL EXPECT_WIDTH OR NOT height EQUAL EX
     message(FATAL_ERROR "${OUT} is ${width}x${height}, expected ${EXPECT_WIDTH}x${EXPECT_HEIGHT}")
 endif()
 
+if(DEFINED DIFFERENT_FROM)
+    string(REGEX REPLACE "\\.png$" "" other ${OUT})
+    set(other ${other}-other.png)
+    file(REMOVE ${other})
+    execute_process(COMMAND ${PROGRAM} ${DIFFERENT_FROM} --out ${other} --quiet
+        RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT status EQUAL 0)
+        message(FATAL_ERROR "the second run (${DIFFERENT_FROM}) exited with ${status}:\n${out}\n${err}")
+    endif()
+    check_picture(${other})
+    png_stats(pair ${OUT} ${other})  # fails unless the sizes are equal
+    if(pair_differing LESS MIN_DIFFERING OR pair_mean_abs_diff LESS MIN_MEAN_DIFF)
+        message(FATAL_ERROR "${OUT} differs too little from the picture of ${DIFFERENT_FROM}: in ${pair_differing} "
+                            "of the pixels (at least ${MIN_DIFFERING} expected), by ${pair_mean_abs_diff} on average "
+                            "(at least ${MIN_MEAN_DIFF} expected)")
+    endif()
+endif()
