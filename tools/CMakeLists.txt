@@ -23,7 +23,8 @@ endif()
 
 if(BSNORMAL_WITH_TESTS)
     # The tools' own tests: the truth, the metrics, the samplers and the Loop baseline.
-    add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp tests/metrics_test.cpp)
+    add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp tests/metrics_test.cpp
+                                        tests/irregular_continuity_test.cpp)
     target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
     if(TARGET bsnormal_loop)
         target_sources(bsnormal_tools_tests PRIVATE tests/loop_subdivision_test.cpp)

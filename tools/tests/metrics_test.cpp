@@ -5,6 +5,7 @@
 
 #include "metrics.hpp"
 #include "surfaces.hpp"
+#include "tools_test_support.hpp"
 
 #include <bsnormal/bsnormal.hpp>
 
@@ -23,6 +24,7 @@
 using namespace bsnormal;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using tools_test::pointOf;
 
 namespace {
 
@@ -67,13 +69,6 @@ NormalField flat(const Mesh& mesh) { return NormalField::build(mesh.view(), {Met
 
 suite::Evaluator of(const NormalField& field) {
     return [&field](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); };
-}
-
-// The point a face's barycentric (u, v) names, in double.
-glm::dvec3 pointOf(const Mesh& mesh, std::uint32_t f, glm::vec2 b) {
-    const glm::uvec3 t = mesh.triangles[f];
-    return (1.0 - double(b.x) - double(b.y)) * glm::dvec3(mesh.positions[t[0]]) + double(b.x) * glm::dvec3(mesh.positions[t[1]]) +
-           double(b.y) * glm::dvec3(mesh.positions[t[2]]);
 }
 
 // The one-sided derivative the kink takes: the second-order difference (-3 n(0) + 4 n(h) - n(2h)) / 2h
