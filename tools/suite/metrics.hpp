@@ -52,6 +52,7 @@ struct ErrorStats {
 std::vector<glm::dvec3> truthAt(std::span<const SurfaceHit> hits, const std::function<glm::dvec3(const glm::dvec3&)>& truth);
 
 /// Angle between the evaluated normal and the truth at each hit (`truths` from truthAt).
+/// Precondition: finite evaluated normals and truths (a NaN makes the statistics meaningless).
 ErrorStats angularError(std::span<const SurfaceHit> hits, const Evaluator& evaluate, std::span<const glm::dvec3> truths);
 
 /// An edge with exactly two faces, seen from each: the corner indices (0..2) of the edge's first
@@ -74,8 +75,9 @@ std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32
 /// Largest angle (degrees) between the two faces' normals at the same point of a smooth edge.
 double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
 
-/// Largest angle (degrees) between the normals the faces around a vertex give at that vertex,
-/// over vertices all of whose edges are smooth.
+/// Largest angle (degrees) between the normal one face around a vertex gives at that vertex and
+/// the first face's (not pairwise: two faces 80 degrees apart on either side of the first count
+/// 40), over vertices all of whose edges are smooth (docs/evaluation.md, section 2.4).
 double vertexSpread(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
 
 /// Mean over smooth edges of |dn/dw_1 + dn/dw_2| (radians per unit length): w_s is the unit
