@@ -1,8 +1,10 @@
 # Measuring tools, not installed. Each library here is linked beside the form of bsnormal its
 # program uses (the static or shared library, or the internal tests' objects).
 
-# The analytic suite: test surfaces with exact normals, the metrics, hit samplers (GLM only).
-add_library(bsnormal_suite STATIC suite/surfaces.cpp suite/metrics.cpp)
+# The analytic suite: test surfaces with exact normals, the metrics, hit samplers (GLM only), and
+# the real assets' truth (closest points on the dense meshes; calls the library, which the program
+# links).
+add_library(bsnormal_suite STATIC suite/surfaces.cpp suite/metrics.cpp suite/closest_point.cpp suite/real_assets.cpp)
 target_include_directories(bsnormal_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/suite)
 target_link_libraries(bsnormal_suite PUBLIC bsnormal_headers)
 
@@ -22,9 +24,11 @@ if(BSNORMAL_WITH_TOOLS)
 endif()
 
 if(BSNORMAL_WITH_TESTS)
-    # The tools' own tests: the truth, the metrics, the samplers and the Loop baseline.
-    add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp)
+    # The tools' own tests: the truth, the metrics, the samplers, the real assets' truth (reading
+    # data/) and the Loop baseline.
+    add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp tests/real_assets_test.cpp)
     target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
+    target_compile_definitions(bsnormal_tools_tests PRIVATE BSNORMAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     if(TARGET bsnormal_loop)
         target_sources(bsnormal_tools_tests PRIVATE tests/loop_subdivision_test.cpp)
         target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_loop)
