@@ -21,6 +21,11 @@ if(BSNORMAL_WITH_TOOLS)
     add_executable(bsn-report report/main.cpp)
     target_include_directories(bsn-report PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(bsn-report PRIVATE bsnormal_suite bsnormal_loop bsnormal_objects)
+
+    # The real assets' measuring tool (data/realasset/, scripts/report-realasset.sh): its own CSV
+    # columns and inputs (files, not analytic surfaces), and the public library alone.
+    add_executable(bsn-realasset realasset/main.cpp)
+    target_link_libraries(bsn-realasset PRIVATE bsnormal_suite bsnormal::bsnormal)
 endif()
 
 if(BSNORMAL_WITH_TESTS)
