@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The speed-against-error report: builds (Release), runs the suite (bsn-report) and the benchmarks,
 # and writes docs/generated/results.md, docs/generated/results/speed_vs_error.png and the raw figures
-# in docs/generated/results/ (the notes under "Misses" come from the hand-kept docs/results-notes.md).
-# Takes about 10 minutes on 2 cores. Usage: scripts/report.sh [build-dir]
+# in docs/generated/results/ (the notes under "Misses" come from the hand-kept docs/results-notes.md),
+# then the real assets (scripts/report-realasset.sh, which rewrites results.md with their section).
+# Takes about 10 minutes on 2 cores, plus the real assets'. Usage: scripts/report.sh [build-dir]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/report}
@@ -29,4 +30,4 @@ mkdir -p "$out"
     --benchmark_min_time=0.1 --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json \
     --benchmark_report_aggregates_only=true
 /usr/bin/python3 "$root/scripts/report.py" "$out/suite.csv" "$out/benchmarks.json" "$out/machine.txt" "$root/docs/generated"
-echo "wrote $root/docs/generated/results.md"
+"$root/scripts/report-realasset.sh" "$build"
