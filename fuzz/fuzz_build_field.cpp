@@ -4,7 +4,10 @@
 // Error; once it accepts, these promises of normal_field.hpp are checked: the face count, finite
 // unit results (evaluateNormal, vertexNormal), the batch form bit for bit, the counter-clockwise
 // side, corner interpolation where the vertex normal is above its face, and a shadow-ray origin
-// never below a face whose vertex normals are above it. Continuity across edges is not checked here (tests/api cover it).
+// never below a face whose vertex normals are above it, on faces within 2^124 of the origin:
+// shadowRayOrigin computes in float, and a face whose vertices differ by more than FLT_MAX (3.4e38,
+// possible from 1.7e38 on) gets an infinite origin, which its contract does not exclude (a
+// finding, not checked here). Continuity across edges is not checked here (tests/api cover it).
 //
 // Layout: [method] [weighting] [flags] [crease] [vertex count] [triangle count] [scale exponent]
 // [crease as a float, if flagged] then the coordinates, the indices, the normals (if flagged), then hits of 4 bytes each
@@ -153,7 +156,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double w[3] = {1.0 - double(h.barycentric.x) - double(h.barycentric.y), h.barycentric.x, h.barycentric.y};
         const glm::dvec3 p = w[0] * p0 + w[1] * p1 + w[2] * p2;
         const double scale = std::max({glm::length(p0), glm::length(p1), glm::length(p2)});
-        // Each lift is along its vertex normal: above the face where the three normals are.
+        // Each lift is along its vertex normal: above the face where the three normals are. The
+        // origin is computed in float: beyond 2^124 from the origin (FLT_MAX / 16) a difference of
+        // two vertices, or a lift, can overflow to infinity (see the header).
+        if (scale > 0x1p124) continue;
         bool normalsAbove = true;
         for (int k = 0; k < 3; ++k) normalsAbove = normalsAbove && glm::dot(glm::dvec3(field.vertexNormal(h.face, k)), ng) >= 0.0;
         if (normalsAbove && glm::dot(glm::dvec3(origin) - p, ng) < -1e-5 * scale)
