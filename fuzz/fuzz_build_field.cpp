@@ -7,11 +7,10 @@
 // - on faces that are clearly not degenerate (twice the area above 1e-6 of the longest edge
 //   squared): the result on the counter-clockwise side (dot with the face normal >= -1e-4); at a
 //   corner whose vertex normal is above the face (dot > 1e-2), that vertex normal (within 1e-5);
-//   a shadow-ray origin not below a face whose three vertex normals are above it (by at most 1e-5
-//   of the largest vertex distance from the origin), on faces within 2^124 of the origin:
-//   shadowRayOrigin computes in float, and a face whose vertices differ by more than FLT_MAX
-//   (3.4e38, possible from 1.7e38 on) gets an infinite origin, which its contract does not
-//   exclude (a finding, not checked here);
+//   a finite shadow-ray origin, not below a face whose three vertex normals are above it (by at
+//   most 1e-5 of the largest vertex distance from the origin), at any scale (faces wider than
+//   FLT_MAX included: fuzzing found that float arithmetic there gave infinite origins, and
+//   shadowRayOrigin now computes in double);
 // - continuity across joined edges: at t = 1/8, 2/8, ..., 7/8 of an edge (weights 1 - t and t,
 //   exact in float, so both faces name the same point), the two faces' normals agree within
 //   32 u (c1 + c2) + 8 u radians, u = 2^-24, c = (sum of the lengths of the blend's terms) /
@@ -331,10 +330,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double w[3] = {1.0 - double(h.barycentric.x) - double(h.barycentric.y), h.barycentric.x, h.barycentric.y};
         const glm::dvec3 p = w[0] * p0 + w[1] * p1 + w[2] * p2;
         const double scale = std::max({glm::length(p0), glm::length(p1), glm::length(p2)});
-        // Each lift is along its vertex normal: above the face where the three normals are. The
-        // origin is computed in float: beyond 2^124 from the origin (FLT_MAX / 16) a difference of
-        // two vertices, or a lift, can overflow to infinity (see the header).
-        if (scale > 0x1p124) continue;
+        // Each lift is along its vertex normal: above the face where the three normals are.
+        if (!std::isfinite(origin.x) || !std::isfinite(origin.y) || !std::isfinite(origin.z))
+            broken("shadowRayOrigin is not finite", h.face, h.barycentric, origin);
         bool normalsAbove = true;
         for (int k = 0; k < 3; ++k) normalsAbove = normalsAbove && glm::dot(glm::dvec3(field.vertexNormal(h.face, k)), ng) >= 0.0;
         if (normalsAbove && glm::dot(glm::dvec3(origin) - p, ng) < -1e-5 * scale)

@@ -7,10 +7,12 @@
 #include "eval/kernels.hpp"
 #include "eval/records.hpp"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace bsnormal {
 
@@ -29,16 +31,19 @@ glm::vec3 NormalField::vertexNormal(std::uint32_t face, int corner) const noexce
 
 glm::vec3 NormalField::shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0,
                                        const glm::vec3& p1, const glm::vec3& p2) const noexcept {
-    const float w[3] = {1.0f - barycentric.x - barycentric.y, barycentric.x, barycentric.y};
-    const glm::vec3 corners[3] = {p0, p1, p2};
-    const glm::vec3 p = w[0] * p0 + w[1] * p1 + w[2] * p2;
-    glm::vec3 offset(0.0f);
+    // In double: differences of float vertices are exact there and cannot overflow, so faces wider
+    // than float's range still get a finite origin (the result is clamped into float's range).
+    const double w[3] = {1.0 - double(barycentric.x) - double(barycentric.y), barycentric.x, barycentric.y};
+    const glm::dvec3 corners[3] = {p0, p1, p2};
+    const glm::dvec3 p = w[0] * corners[0] + w[1] * corners[1] + w[2] * corners[2];
+    glm::dvec3 offset(0.0);
     // Each vertex's tangent plane lifts p where p lies below it; the lifts are blended.
     for (int k = 0; k < 3; ++k) {
-        const glm::vec3 n = vertexNormal(face, k);
-        offset += w[k] * std::max(0.0f, glm::dot(corners[k] - p, n)) * n;
+        const glm::dvec3 n(vertexNormal(face, k));
+        offset += w[k] * std::max(0.0, glm::dot(corners[k] - p, n)) * n;
     }
-    return p + offset;
+    const double largest = std::numeric_limits<float>::max();
+    return glm::vec3(glm::clamp(p + offset, glm::dvec3(-largest), glm::dvec3(largest)));
 }
 
 std::size_t NormalField::faceCount() const noexcept { return storage_ ? storage_->faceCount : 0; }

@@ -76,7 +76,8 @@ public:
     /// in the field's object space. The offset is never below the face when the face's three vertex
     /// normals are on its counter-clockwise side (each lift is along one of them), is zero at the vertices
     /// and for Method::Flat, and grows with the curvature the normals imply (of the order of the
-    /// sag of the edges). Offset the origin a little further along the ray as usual.
+    /// sag of the edges). Computed in double, so it is finite for any finite vertices (clamped into
+    /// float's range). Offset the origin a little further along the ray as usual.
     glm::vec3 shadowRayOrigin(std::uint32_t face, glm::vec2 barycentric, const glm::vec3& p0, const glm::vec3& p1,
                               const glm::vec3& p2) const noexcept;
 

@@ -264,6 +264,21 @@ TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below t
     }
 }
 
+TEST_CASE("shadowRayOrigin: a face wider than float's range gets a finite origin above it", "[shadow terminator]") {
+    // Vertices 6e38 apart: their differences overflow float (found by fuzz_build_field).
+    const std::vector<glm::vec3> positions = {{-3e38f, 0.0f, 0.0f}, {3e38f, 0.0f, 0.0f}, {0.0f, 3e38f, 0.0f}};
+    const std::vector<glm::uvec3> triangles = {{0, 1, 2}};
+    const std::vector<glm::vec3> normals(3, glm::vec3(0.6f, 0.0f, 0.8f));  // tilted, above the face
+    const NormalField field = NormalField::build({positions, triangles, normals}, {Method::Phong});
+    for (const glm::vec2 uv : {glm::vec2(0.001f, 0.0f), glm::vec2(-1e-6f, 0.0f), glm::vec2(0.0f), glm::vec2(0.3f, 0.3f)}) {
+        INFO("at (" << uv.x << ", " << uv.y << ")");
+        const glm::vec3 o = field.shadowRayOrigin(0, uv, positions[0], positions[1], positions[2]);
+        CHECK((std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z)));
+        CHECK(o.z >= -1e-5f * 3e38f);  // a point 1e-6 outside has a negative weight: a little below
+    }
+    CHECK(field.shadowRayOrigin(0, {0.0f, 0.0f}, positions[0], positions[1], positions[2]) == positions[0]);
+}
+
 TEST_CASE("Crease angle: an edge half a degree sharper than the threshold is hard, half a degree smoother is smooth",
           "[hard cases][creases]") {
     for (const double dihedral : {10.0, 40.0, 120.0}) {
