@@ -109,7 +109,7 @@ def main():
     ]
     for name, path, caught in rows:
         shown = "; ".join(caught[:6]) + (f"; and {len(caught) - 6} more" if len(caught) > 6 else "")
-        lines.append(f"| {name} | `{path}` | {len(caught)} tests: {shown} |" if caught else f"| {name} | `{path}` | **none** |")
+        lines.append(f"| {name} | `{path}` | {len(caught)} test{"s" if len(caught) != 1 else ""}: {shown} |" if caught else f"| {name} | `{path}` | **none** |")
     lines += ["", "Every planted bug is caught." if not missed else "Not caught: " + ", ".join(missed) + "."]
     pathlib.Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     pathlib.Path(args.out).write_text("\n".join(lines) + "\n")
