@@ -2,7 +2,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace bsnormal::detail {
 namespace {
@@ -14,37 +16,211 @@ double cornerAngle(std::span<const glm::vec3> positions, const glm::uvec3& tri, 
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
+// What one corner adds to its fan's normal.
+struct CornerWeights {
+    std::span<const glm::vec3> positions;
+    std::span<const glm::uvec3> triangles;
+    const FaceGeometry& geometry;
+    VertexWeighting weighting;
+
+    double operator()(std::uint32_t c) const {
+        const std::uint32_t f = c / 3;
+        if (weighting == VertexWeighting::Area) return geometry.area[f];
+        if (weighting == VertexWeighting::Angle) return cornerAngle(positions, triangles[f], int(c % 3));
+        return 1.0;
+    }
+};
+
+// Whether a weighted sum of unit normals cancels (docs/method.md, section 2).
+bool cancels(const glm::dvec3& sum, double weightSum) {
+    return !(glm::length(sum) > 1e-6 * weightSum) || weightSum == 0.0;
+}
+
+// Whether a unit normal is above a face by the margin the fold rule asks.
+bool aboveFace(const glm::dvec3& normal, const glm::dvec3& faceNormal) {
+    return glm::dot(normal, faceNormal) >= kFoldMargin;
+}
+
+// A new fan of `vertex` with the given normal; returns its number.
+std::uint32_t addFan(Fans& fans, std::uint32_t vertex, const glm::dvec3& normal) {
+    fans.vertexOfFan.push_back(vertex);
+    fans.normal.push_back(normal);
+    return static_cast<std::uint32_t>(fans.vertexOfFan.size() - 1);
+}
+
+// The fold rule on one fan whose normal is below one of its faces (docs/method.md, section 2,
+// "Folds"). `corners`: the fan's corners in increasing order. Repeatedly: the corners still in
+// play fall into components (joined by smooth edges between two of them); each component gets
+// the weighted normal of its corners, and in each component whose normal is less than
+// kFoldMargin above one of its faces the corner of the lowest face (the first on a tie) leaves
+// and becomes a fan of its own with its face's normal. When no component has such a corner, each
+// gets a fan (a cancelled one, a fan per corner, as in computeVertexNormals). The first fan made
+// takes the fan's number, the others new ones, in the order they are made: all of it depends on
+// the corner numbers only.
+class FoldSplitter {
+public:
+    FoldSplitter(Fans& fans, std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
+                 const EdgeTopology& topology, double creaseAngleRadians, const CornerWeights& weights)
+        : fans_(fans), triangles_(triangles), geometry_(geometry), topology_(topology),
+          crease_(creaseAngleRadians), weights_(weights) {}
+
+    void split(std::uint32_t fan, std::span<const std::uint32_t> corners) {
+        const std::size_t n = corners.size();
+        active_.assign(n, true);
+        parent_.resize(n);
+        sum_.resize(n);
+        weightSum_.resize(n);
+        worst_.resize(n);
+        lowest_.resize(n);
+        const std::uint32_t vertex = fans_.vertexOfFan[fan];
+        bool first = true;  // whether the fan's own number is still to be given
+        for (bool detached = true; detached;) {
+            components(corners);
+            std::fill(sum_.begin(), sum_.end(), glm::dvec3(0.0));
+            std::fill(weightSum_.begin(), weightSum_.end(), 0.0);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!active_[i] || geometry_.degenerate(corners[i] / 3)) continue;
+                const double w = weights_(corners[i]);
+                sum_[parent_[i]] += w * geometry_.normal[corners[i] / 3];
+                weightSum_[parent_[i]] += w;
+            }
+            // The lowest face of each component whose normal is below it.
+            std::fill(worst_.begin(), worst_.end(), kNoCorner);
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::size_t root = parent_[i];
+                if (!active_[i] || geometry_.degenerate(corners[i] / 3) || cancels(sum_[root], weightSum_[root]))
+                    continue;
+                const glm::dvec3 normal = sum_[root] / glm::length(sum_[root]);
+                const double d = glm::dot(normal, geometry_.normal[corners[i] / 3]);
+                if (d >= kFoldMargin) continue;
+                if (worst_[root] == kNoCorner || d < lowest_[root]) {
+                    worst_[root] = i;
+                    lowest_[root] = d;
+                }
+            }
+            detached = false;
+            for (std::size_t root = 0; root < n; ++root) {
+                if (worst_[root] == kNoCorner) continue;
+                const std::size_t i = worst_[root];
+                active_[i] = false;
+                fans_.fanOfCorner[corners[i]] = addFanOrReuse(fan, first, vertex, geometry_.normal[corners[i] / 3]);
+                detached = true;
+            }
+        }
+        // The final components: a cancelled one splits into flat corners, as in the first pass.
+        for (std::size_t root = 0; root < n; ++root) {
+            if (!active_[root] || parent_[root] != root) continue;
+            if (cancels(sum_[root], weightSum_[root])) {
+                for (std::size_t i = root; i < n; ++i)
+                    if (active_[i] && parent_[i] == root)
+                        fans_.fanOfCorner[corners[i]] =
+                            addFanOrReuse(fan, first, vertex, geometry_.normal[corners[i] / 3]);
+                continue;
+            }
+            const std::uint32_t to = addFanOrReuse(fan, first, vertex, sum_[root] / glm::length(sum_[root]));
+            for (std::size_t i = root; i < n; ++i)
+                if (active_[i] && parent_[i] == root) fans_.fanOfCorner[corners[i]] = to;
+        }
+    }
+
+private:
+    static constexpr std::size_t kNoCorner = ~std::size_t(0);
+
+    // The first call takes the fan's own number (and sets its normal), later ones new fans.
+    std::uint32_t addFanOrReuse(std::uint32_t fan, bool& first, std::uint32_t vertex, const glm::dvec3& normal) {
+        if (first) {
+            first = false;
+            fans_.normal[fan] = normal;
+            return fan;
+        }
+        return addFan(fans_, vertex, normal);
+    }
+
+    std::size_t find(std::size_t i) {
+        while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+        return i;
+    }
+
+    // Union-find over the active corners across the smooth edges between two of them; afterwards
+    // parent_[i] is the smallest index of i's component.
+    void components(std::span<const std::uint32_t> corners) {
+        const std::size_t n = corners.size();
+        std::iota(parent_.begin(), parent_.end(), std::size_t(0));
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!active_[i]) continue;
+            const std::uint32_t c = corners[i];
+            // Half-edge c leaves the vertex, prevCorner(c) arrives at it; across each, the
+            // neighbour's corner at the vertex (as findFans joins them).
+            for (const std::uint32_t h : {c, prevCorner(c)}) {
+                const std::uint32_t e = topology_.edgeOfHalfEdge[h];
+                if (e == kNone || !isSmoothEdge(topology_, e, triangles_, geometry_, crease_)) continue;
+                const auto halfEdges = topology_.halfEdgesOf(e);
+                const std::uint32_t other = halfEdges[0] == h ? halfEdges[1] : halfEdges[0];
+                const std::uint32_t neighbour = h == c ? nextCorner(other) : other;
+                const auto at = std::lower_bound(corners.begin(), corners.end(), neighbour);
+                if (at == corners.end() || *at != neighbour) continue;
+                const std::size_t j = std::size_t(at - corners.begin());
+                if (!active_[j]) continue;
+                const std::size_t a = find(i), b = find(j);
+                if (a < b) parent_[b] = a;
+                else if (b < a) parent_[a] = b;
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) parent_[i] = find(i);
+    }
+
+    Fans& fans_;
+    std::span<const glm::uvec3> triangles_;
+    const FaceGeometry& geometry_;
+    const EdgeTopology& topology_;
+    double crease_;
+    const CornerWeights& weights_;
+    // Scratch, sized to the largest fan split so far.
+    std::vector<bool> active_;
+    std::vector<std::size_t> parent_, worst_;
+    std::vector<glm::dvec3> sum_;
+    std::vector<double> weightSum_, lowest_;
+};
+
 }  // namespace
 
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
-                          VertexWeighting weighting, std::span<const glm::vec3> supplied) {
+                          VertexWeighting weighting, std::span<const glm::vec3> supplied,
+                          const EdgeTopology& topology, double creaseAngleRadians) {
     if (!supplied.empty()) {
-        fans.normal.resize(fans.count());
-        for (std::size_t fan = 0; fan < fans.count(); ++fan)
+        const std::size_t fanCount = fans.count();
+        fans.normal.resize(fanCount);
+        for (std::size_t fan = 0; fan < fanCount; ++fan)
             fans.normal[fan] = glm::normalize(glm::dvec3(supplied[fans.vertexOfFan[fan]]));
+        // A corner whose supplied normal is not above its face takes the face's normal, as a fan
+        // of its own (docs/method.md, section 2, "Folds").
+        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+            const std::uint32_t f = c / 3;
+            if (geometry.degenerate(f) || aboveFace(fans.normal[fans.fanOfCorner[c]], geometry.normal[f])) continue;
+            fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fans.fanOfCorner[c]], geometry.normal[f]);
+        }
         return;
     }
 
+    const CornerWeights weights{positions, triangles, geometry, weighting};
     std::vector<glm::dvec3> sum(fans.count(), glm::dvec3(0.0));
     std::vector<double> weightSum(fans.count(), 0.0);
     for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
-        const std::uint32_t f = c / 3;
-        if (geometry.degenerate(f)) continue;
-        double w = 1.0;
-        if (weighting == VertexWeighting::Area) w = geometry.area[f];
-        else if (weighting == VertexWeighting::Angle) w = cornerAngle(positions, triangles[f], c % 3);
-        sum[fans.fanOfCorner[c]] += w * geometry.normal[f];
+        if (geometry.degenerate(c / 3)) continue;
+        const double w = weights(c);
+        sum[fans.fanOfCorner[c]] += w * geometry.normal[c / 3];
         weightSum[fans.fanOfCorner[c]] += w;
     }
 
     fans.normal.resize(fans.count());
     std::vector<bool> cancelled(fans.count(), false);
     for (std::size_t fan = 0; fan < fans.count(); ++fan) {
-        const double length = glm::length(sum[fan]);
-        cancelled[fan] = !(length > 1e-6 * weightSum[fan]) || weightSum[fan] == 0.0;
-        if (!cancelled[fan]) fans.normal[fan] = sum[fan] / length;
+        cancelled[fan] = cancels(sum[fan], weightSum[fan]);
+        if (!cancelled[fan]) fans.normal[fan] = sum[fan] / glm::length(sum[fan]);
     }
+    sum = {};
+    weightSum = {};
 
     // Split cancelled fans. The first corner keeps the fan's number, later ones get new fans.
     std::vector<bool> reused(fans.count(), false);
@@ -56,11 +232,42 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
             reused[fan] = true;
             fans.normal[fan] = faceNormal;
         } else {
-            fans.fanOfCorner[c] = static_cast<std::uint32_t>(fans.vertexOfFan.size());
-            fans.vertexOfFan.push_back(fans.vertexOfFan[fan]);
-            fans.normal.push_back(faceNormal);
+            fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fan], faceNormal);
         }
     }
+
+    // Folds: fans whose normal is below one of their faces. Most meshes have none, and then
+    // nothing more is done or allocated.
+    const std::size_t fanCount = fans.count();
+    std::vector<std::uint32_t> folded;  // fan numbers, increasing
+    std::vector<bool> isFolded;
+    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+        const std::uint32_t fan = fans.fanOfCorner[c];
+        if (geometry.degenerate(c / 3) || aboveFace(fans.normal[fan], geometry.normal[c / 3])) continue;
+        if (isFolded.empty()) isFolded.assign(fanCount, false);
+        if (!isFolded[fan]) folded.push_back(fan);
+        isFolded[fan] = true;
+    }
+    if (folded.empty()) return;
+    std::sort(folded.begin(), folded.end());
+
+    // The corners of the folded fans, grouped by fan (a counting sort over those fans only).
+    std::vector<std::uint32_t> start(folded.size() + 1, 0), corners;
+    const auto slot = [&](std::uint32_t fan) {
+        return std::size_t(std::lower_bound(folded.begin(), folded.end(), fan) - folded.begin());
+    };
+    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c)
+        if (const std::uint32_t fan = fans.fanOfCorner[c]; fan < fanCount && isFolded[fan]) ++start[slot(fan) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    corners.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c)
+        if (const std::uint32_t fan = fans.fanOfCorner[c]; fan < fanCount && isFolded[fan])
+            corners[fill[slot(fan)]++] = c;  // increasing within each fan
+
+    FoldSplitter splitter(fans, triangles, geometry, topology, creaseAngleRadians, weights);
+    for (std::size_t i = 0; i < folded.size(); ++i)
+        splitter.split(folded[i], {corners.data() + start[i], corners.data() + start[i + 1]});
 }
 
 }  // namespace bsnormal::detail

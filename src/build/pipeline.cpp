@@ -31,12 +31,15 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Opti
 
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
     Fans fans = findFans(mesh.triangles, topology, geometry, crease);
-    // Everything after works on fans: the topology is freed before the largest temporaries. The
-    // B-spline's edge details keep what they need of it to compute each edge once, not per face.
+    // The fold rule regroups the corners of folded fans by the smooth edges between them.
+    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
+                         crease);
+    // Everything after works on the final fans: the topology is freed before the largest
+    // temporaries. The B-spline's edge details keep what they need of it to compute each edge
+    // once, not per face.
     const std::vector<std::uint32_t> firstHalfEdge =
         options.method == Method::BSpline ? firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
     topology = {};
-    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals);
     switch (options.method) {
     case Method::Phong:
         buildPhongRecords(*storage, fans, geometry);

@@ -167,56 +167,82 @@ TEST_CASE("Real meshes: nefertiti (CRLF, open base, vn) builds with every method
 
 namespace {
 
-// Where a blend points below its face, the field lifts it into the face plane (docs/method.md,
-// section 7): the result is then almost perpendicular to the face normal. Such points are the
-// documented exception to interpolation and continuity.
+// Whether the field joins the two faces of an edge: both give the same vertex normal at both
+// ends. Where a vertex normal would point below a face, the build gives that face's corner its own
+// normal (docs/method.md, section 2, "Folds"), and the edges there are not joined.
+bool joined(const NormalField& field, const suite::EdgeSides& e) {
+    return e.consistent() && field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
+           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
+}
+
+// Where a blend would point below its face, the field lifts it into the face plane (docs/method.md,
+// section 7, "The hemisphere"): the result is then almost perpendicular to the face normal.
 bool lifted(const glm::vec3& n, const glm::dvec3& ng) { return glm::dot(glm::dvec3(n), ng) < 1e-3; }
 
 }  // namespace
 
-TEST_CASE("Real meshes: every method interpolates its vertex normals and is continuous across smooth edges, "
-          "except where a blend is lifted above its face",
+// After the fold rule every vertex normal is above its faces, so a Phong or PN blend never needs
+// lifting; only the B-spline's edge terms can still dip below a face (along edges with a large
+// dihedral angle), and only there, and only for BSpline, a joined edge is checked short of the
+// lifted points.
+TEST_CASE("Real meshes: every method interpolates its vertex normals at every corner and is continuous across "
+          "every edge it joins, except where a B-spline blend is lifted above its face",
           "[real][properties]") {
     std::vector<std::filesystem::path> files = {test::suzanne()};
     for (const auto& entry : std::filesystem::directory_iterator(test::meshDir()))
         if (entry.path().extension() == ".obj") files.push_back(entry.path());
-    std::size_t liftedCorners = 0, checkedEdges = 0;
+    std::size_t corners = 0, checkedEdges = 0, manifoldEdges = 0, liftedEdges = 0;
     for (const auto& file : files) {
         const Mesh mesh = loadMesh(file);
-        // Smooth edges short of a fold: two faces back to back (dolphins.obj) face opposite ways,
-        // and no field can be continuous there.
-        const auto edges = suite::smoothEdges(mesh, {}, 179.0f);
-        for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
-            INFO(file.filename().string() << ", " << toString(method));
-            const NormalField field = NormalField::build(mesh.view(), {method});
-            double atCorner = 0.0, jump = 0.0;
-            for (std::uint32_t f = 0; f < field.faceCount(); ++f) {
-                const glm::dvec3 ng = test::faceNormal(mesh, f);
-                if (ng == glm::dvec3(0.0)) continue;
-                for (int k = 0; k < 3; ++k) {
-                    const glm::vec3 n = field.evaluateNormal(f, test::cornerBarycentric(k));
-                    if (lifted(n, ng)) {
-                        ++liftedCorners;
-                        continue;
+        const auto edges = suite::sharedEdges(mesh);
+        std::vector<MeshView> views = {mesh.viewWithoutNormals()};
+        if (!mesh.normals.empty()) views.push_back(mesh.view());
+        for (const MeshView& view : views)
+            for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+                INFO(file.filename().string() << ", " << toString(method) << ", file normals " << !view.normals.empty());
+                const NormalField field = NormalField::build(view, {method});
+                double atCorner = 0.0, lowest = 1.0, jump = 0.0;
+                for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+                    for (int k = 0; k < 3; ++k) {
+                        ++corners;
+                        const glm::vec3 n = field.vertexNormal(f, k);
+                        atCorner = std::max(atCorner, degreesBetween(field.evaluateNormal(f, test::cornerBarycentric(k)), n));
+                        // Every vertex normal is above its face (faces with a normal of their own).
+                        if (const glm::dvec3 ng = test::faceNormal(mesh, f); ng != glm::dvec3(0.0))
+                            lowest = std::min(lowest, glm::dot(glm::dvec3(n), ng));
                     }
-                    atCorner = std::max(atCorner, degreesBetween(n, field.vertexNormal(f, k)));
+                std::size_t joinedEdges = 0, consistent = 0;
+                for (const auto& e : edges) {
+                    consistent += e.consistent();
+                    if (!joined(field, e)) continue;
+                    ++joinedEdges;
+                    bool anyLifted = false;
+                    const glm::dvec3 n0 = test::faceNormal(mesh, e.face[0]), n1 = test::faceNormal(mesh, e.face[1]);
+                    for (float t = 0.0f; t <= 1.0f; t += 0.125f) {
+                        const glm::vec3 a = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
+                        const glm::vec3 b = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
+                        if (method == Method::BSpline && (lifted(a, n0) || lifted(b, n1))) {
+                            anyLifted = true;
+                            continue;
+                        }
+                        jump = std::max(jump, degreesBetween(a, b));
+                    }
+                    liftedEdges += anyLifted;
                 }
+                checkedEdges += joinedEdges;
+                manifoldEdges += consistent;
+                CHECK(atCorner <= 1e-4);
+                CHECK(lowest >= 1e-3 - 1e-6);  // the fold margin, less float rounding of the normal
+                CHECK(jump <= 1e-4);
             }
-            for (const auto& e : edges) {
-                const glm::dvec3 n0 = test::faceNormal(mesh, e.face[0]), n1 = test::faceNormal(mesh, e.face[1]);
-                if (n0 == glm::dvec3(0.0) || n1 == glm::dvec3(0.0)) continue;
-                ++checkedEdges;
-                for (float t = 0.0f; t <= 1.0f; t += 0.125f) {
-                    const glm::vec3 a = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
-                    const glm::vec3 b = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
-                    if (lifted(a, n0) || lifted(b, n1)) continue;
-                    jump = std::max(jump, degreesBetween(a, b));
-                }
-            }
-            CHECK(atCorner <= 1e-4);
-            CHECK(jump <= 1e-4);
-        }
     }
+    CHECK(corners > 100000);
     CHECK(checkedEdges > 10000);
-    CHECK(liftedCorners > 0);  // the exception does occur on these meshes
+    // The fold rule unjoins few edges: the field joins 98% of the consistently wound ones.
+    CHECK(double(checkedEdges) >= 0.98 * double(manifoldEdges));
+    // The exception is rare: 19 joined edges over these meshes have a lifted B-spline point.
+    CHECK(liftedEdges > 0);
+    CHECK(liftedEdges <= 40);
+    INFO("edges with a lifted B-spline point: " << liftedEdges << " of " << checkedEdges << " joined");
+    CHECK(liftedEdges < checkedEdges / 1000);
 }

@@ -10,7 +10,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+
+#include <glm/geometric.hpp>
 
 using namespace bsnormal;
 using bsnormal::detail::InstructionSet;
@@ -26,15 +29,48 @@ std::vector<InstructionSet> available() {
     return sets;
 }
 
+glm::dvec3 faceNormalOf(const Mesh& mesh, std::uint32_t f) {
+    const glm::uvec3 t = mesh.triangles[f];
+    const glm::dvec3 p0(mesh.positions[t[0]]), p1(mesh.positions[t[1]]), p2(mesh.positions[t[2]]);
+    return glm::normalize(glm::cross(p1 - p0, p2 - p0));
+}
+
+void tipNormalsAwayFrom(Mesh& mesh, std::uint32_t face, double margin) {
+    const glm::uvec3 tri = mesh.triangles[face];
+    const glm::dvec3 centroid =
+        (glm::dvec3(mesh.positions[tri[0]]) + glm::dvec3(mesh.positions[tri[1]]) + glm::dvec3(mesh.positions[tri[2]])) / 3.0;
+    for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = tri[k];
+        const glm::dvec3 n(mesh.normals[v]);
+        glm::dvec3 away = glm::dvec3(mesh.positions[v]) - centroid;
+        away = glm::normalize(away - glm::dot(away, n) * n);
+        glm::dvec3 tipped = n;
+        for (double angle = 0.0; angle < 1.6; angle += 1e-3) {
+            const glm::dvec3 candidate = std::cos(angle) * n + std::sin(angle) * away;
+            bool above = true;
+            for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int j = 0; j < 3; ++j)
+                    if (mesh.triangles[f][j] == v) above = above && glm::dot(candidate, faceNormalOf(mesh, f)) >= margin;
+            if (!above) break;
+            tipped = candidate;
+        }
+        mesh.normals[v] = glm::vec3(tipped);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") {
     INFO("best instruction set here: " << detail::toString(bestInstructionSet()));
     suite::Surface sphere = suite::uvSphere(16, 8);
-    // A flipped face with supplied normals sends its blend below the face: the clamping path.
-    std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);
+    // Supplied normals of one face's vertices tipped away from it, each as far as keeps it 0.002
+    // above all of its faces (above the build's fold margin, so the build keeps them): the
+    // B-spline's edge terms then send the blend below faces there, the clamping path. (A normal
+    // below a face, the old way to get there, now gives way to the face normal at build time.)
+    tipNormalsAwayFrom(sphere.mesh, 40, 0.002);
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+    std::size_t clampedFaces = 0;
     for (const Mesh& mesh : {sphere.mesh, suite::torus(24, 8).mesh})
         for (Method method : {Method::Phong, Method::PN, Method::BSpline})
             for (bool supplied : {true, false}) {
@@ -46,6 +82,7 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
                     INFO("method " << toString(method) << ", " << detail::toString(isa) << (supplied ? ", supplied" : ""));
                     const auto kernel = selectKernel(field.get(), isa);
                     double worst = 0.0, worstClamped = 0.0;
+                    clampedFaces += field->clampedFaces.size();
                     for (std::uint32_t f = 0; f < field->faceCount; ++f) {
                         const bool clamped = std::binary_search(field->clampedFaces.begin(), field->clampedFaces.end(), f);
                         for (int i = 0; i < 16; ++i) {
@@ -63,6 +100,7 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
                     CHECK(worstClamped <= 1e-3);
                 }
             }
+    CHECK(clampedFaces > 0);  // the clamping path was taken (BSpline, supplied normals: 3 faces)
 }
 
 TEST_CASE("Kernels: the field evaluates with the best instruction set", "[kernels]") {

@@ -33,27 +33,26 @@ glm::vec2 onEdge(const suite::EdgeSides& e, int s, float t) {
     return {w[1], w[2]};
 }
 
-/// The contract's exception: a face one of whose vertex normals (as the field interpolates them)
-/// points below it, where the field may lift its blend into the face plane.
-bool hasNormalBelow(const NormalField& field, const Mesh& mesh, std::uint32_t f) {
-    const glm::dvec3 n = faceNormal(mesh, f);
-    for (int k = 0; k < 3; ++k)
-        if (glm::dot(glm::dvec3(field.vertexNormal(f, k)), n) < 0.0) return true;
-    return false;
+/// Whether the field joins the two faces of edge e: both give the same vertex normal at both ends.
+/// Where a vertex normal would point below a face the build gives that face's corner its own
+/// normal (docs/method.md, section 2, "Folds"), and the edges there are not joined.
+bool joined(const NormalField& field, const suite::EdgeSides& e) {
+    return field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
+           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
 }
 
 struct Continuity {
     double worst = 0.0;          // degrees, over the edges checked
     std::size_t checked = 0;     // edges compared
-    std::size_t excluded = 0;    // edges with a vertex normal below one of their faces
+    std::size_t excluded = 0;    // edges the field does not join
     double worstPoint = 0.0;     // distance between the points the two faces' barycentrics name
 };
 
-/// Both faces of every edge in `edges`, at t = 0, 1/16, ..., 1 (the ends included).
+/// Both faces of every edge in `edges` that the field joins, at t = 0, 1/16, ..., 1 (the ends included).
 Continuity continuity(const NormalField& field, const Mesh& mesh, const std::vector<suite::EdgeSides>& edges) {
     Continuity c;
     for (const suite::EdgeSides& e : edges) {
-        if (hasNormalBelow(field, mesh, e.face[0]) || hasNormalBelow(field, mesh, e.face[1])) {
+        if (!joined(field, e)) {
             ++c.excluded;
             continue;
         }
@@ -118,7 +117,7 @@ TEST_CASE("Irregular meshes: Phong, PN and BSpline give the same normal from bot
                 const MeshView view = regime.supplied ? s.mesh.view() : s.mesh.viewWithoutNormals();
                 const NormalField field = NormalField::build(view, {method, regime.weighting, s.creaseAngleDegrees});
                 const Continuity c = continuity(field, s.mesh, edges);
-                // The exception does not arise on these meshes: no vertex normal is below a face.
+                // No vertex normal is below a face here: the field joins every smooth edge.
                 CHECK(c.excluded == 0);
                 CHECK(c.checked == edges.size());
                 CHECK(c.worstPoint <= 1e-6);  // both barycentrics name the same point (float positions)
@@ -131,8 +130,8 @@ TEST_CASE("Irregular meshes: Phong, PN and BSpline give the same normal from bot
     }
 }
 
-TEST_CASE("Irregular meshes: a supplied normal turned below its faces excludes exactly the edges of those faces, "
-          "and the others stay continuous",
+TEST_CASE("Irregular meshes: a supplied normal turned below its faces gives way to their face normals, "
+          "which unjoins exactly the edges at that vertex, and the others stay continuous",
           "[irregular][continuity]") {
     suite::Surface s = suite::jitteredIcosphere(2, 5);
     const std::uint32_t v = 0;  // a vertex of the icosahedron: valence 5
@@ -144,14 +143,22 @@ TEST_CASE("Irregular meshes: a supplied normal turned below its faces excludes e
     for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
         INFO(toString(method));
         const NormalField field = NormalField::build(s.mesh.view(), {method});
+        // The five corners at v take their faces' normals, and interpolate them.
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                if (s.mesh.triangles[f][k] != v) continue;
+                CHECK(degreesBetween(field.vertexNormal(f, k), faceNormal(s.mesh, f)) <= 1e-5);
+                const glm::vec2 corner = k == 0 ? glm::vec2(0.0f) : k == 1 ? glm::vec2(1.0f, 0.0f) : glm::vec2(0.0f, 1.0f);
+                CHECK(degreesBetween(field.evaluateNormal(f, corner), field.vertexNormal(f, k)) <= kToleranceDegrees);
+            }
         const Continuity c = continuity(field, s.mesh, edges);
-        // The five faces around v have five edges at v and five opposite it.
-        CHECK(c.excluded == 10);
-        CHECK(c.checked == edges.size() - 10);
+        // The five edges at v are no longer joined; the five opposite it still are.
+        CHECK(c.excluded == 5);
+        CHECK(c.checked == edges.size() - 5);
         CHECK(c.worst <= kToleranceDegrees);
-        // The exception is real: along the excluded edges the faces disagree (by 93 degrees here).
+        // Along the unjoined edges the faces disagree (by their dihedral angle at v).
         CHECK(suite::continuityJump(s.mesh, edges, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }) >
-              10.0);
+              1.0);
     }
 }
 
@@ -160,12 +167,15 @@ TEST_CASE("Irregular meshes: Flat, which claims no continuity, fails the same ch
         INFO(s.name);
         const NormalField field = NormalField::build(s.mesh.view(), {Method::Flat});
         const auto edges = suite::smoothEdges(s.mesh, s.smoothFaces, s.creaseAngleDegrees);
-        const Continuity c = continuity(field, s.mesh, edges);
-        // Its jump is the largest dihedral angle.
+        // Its vertex normals are the face normals: it joins no edge (the faces differ everywhere).
+        CHECK(continuity(field, s.mesh, edges).checked == 0);
+        // Its jump, over every smooth edge, is the largest dihedral angle.
+        const double worst =
+            suite::continuityJump(s.mesh, edges, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); });
         double largest = 0.0;
         for (const suite::EdgeSides& e : edges)
             largest = std::max(largest, degreesBetween(faceNormal(s.mesh, e.face[0]), faceNormal(s.mesh, e.face[1])));
-        CHECK(c.worst > 1.0);
-        CHECK(std::abs(c.worst - largest) <= 1e-4);
+        CHECK(worst > 1.0);
+        CHECK(std::abs(worst - largest) <= 1e-4);
     }
 }
