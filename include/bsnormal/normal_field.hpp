@@ -48,10 +48,13 @@ public:
     /// b1/b2). Points in the closed triangle, and up to 1e-6 outside it, give a finite unit normal.
     ///
     /// Returns a unit-length object-space vector on the counter-clockwise side of the face, equal
-    /// to the vertex normal at each vertex and, across smooth edges, continuous between faces,
-    /// except where the face's blend would point below the face (a vertex normal below it, a
-    /// fold): there the blend is lifted into the face plane, which agrees with neither the vertex
-    /// normal nor the neighbour (docs/method.md, section 7, "The hemisphere").
+    /// to vertexNormal(face, k) at each corner k, and continuous across every edge the field joins:
+    /// one whose two faces give the same vertexNormal at both of its ends (smooth edges, short of
+    /// folds: where a vertex normal would point below a face, that face's corner gets its own face
+    /// normal at build time and its edges there are not joined; docs/method.md, section 2,
+    /// "Folds"). The one exception is Method::BSpline where its edge terms would send the blend
+    /// below the face: there it is lifted into the face plane, which agrees with neither neighbour
+    /// (docs/method.md, section 7, "The hemisphere"); Phong's blend never needs it.
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
         // The build's method, without a switch per hit. The record (records_ + face) and the
         // field's scales or normal table (through storage_) are loaded side by side: the record,
@@ -65,7 +68,9 @@ public:
     void evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept;
 
     /// The unit vertex normal the field interpolates at `corner` (0, 1, 2) of `face`: the face
-    /// normal for Method::Flat. Precondition: face < faceCount(), corner < 3.
+    /// normal for Method::Flat. Always at least 1e-3 along the face's normal (for a face with a
+    /// normal of its own): where the computed or supplied normal would not be, the face's own
+    /// normal (docs/method.md, section 2, "Folds"). Precondition: face < faceCount(), corner < 3.
     glm::vec3 vertexNormal(std::uint32_t face, int corner) const noexcept;
 
     /// Where a shadow ray from a hit should start so that shading by the smooth normals does not
