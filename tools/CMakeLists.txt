@@ -8,6 +8,12 @@ add_library(bsnormal_suite STATIC suite/surfaces.cpp suite/metrics.cpp suite/clo
 target_include_directories(bsnormal_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/suite)
 target_link_libraries(bsnormal_suite PUBLIC bsnormal_headers)
 
+# The prototype normal fields of docs/prototypes.md (double precision, measuring only): for
+# bsn-prototypes and the tools' tests.
+add_library(bsnormal_prototypes STATIC prototypes/prototypes.cpp)
+target_include_directories(bsnormal_prototypes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/prototypes)
+target_link_libraries(bsnormal_prototypes PUBLIC bsnormal_headers)
+
 # The subdivision baseline (OpenMesh's Loop): for bsn-report and bsn-render.
 if(BSNORMAL_WITH_TOOLS OR BSNORMAL_WITH_RENDER)
     add_library(bsnormal_loop STATIC loop/loop_subdivision.cpp)
@@ -26,14 +32,19 @@ if(BSNORMAL_WITH_TOOLS)
     # columns and inputs (files, not analytic surfaces), and the public library alone.
     add_executable(bsn-realasset realasset/main.cpp)
     target_link_libraries(bsn-realasset PRIVATE bsnormal_suite bsnormal::bsnormal)
+
+    # The prototypes on the real assets (docs/prototypes.md, scripts/report-prototypes.sh).
+    add_executable(bsn-prototypes prototypes/main.cpp)
+    target_link_libraries(bsn-prototypes PRIVATE bsnormal_prototypes bsnormal_suite bsnormal::bsnormal)
 endif()
 
 if(BSNORMAL_WITH_TESTS)
     # The tools' own tests: the truth, the metrics, the samplers, the real assets' truth (reading
     # data/) and the Loop baseline.
     add_executable(bsnormal_tools_tests tests/main.cpp tests/suite_test.cpp tests/metrics_test.cpp
-                                        tests/irregular_continuity_test.cpp tests/real_assets_test.cpp)
-    target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
+                                        tests/irregular_continuity_test.cpp tests/real_assets_test.cpp
+                                        tests/prototypes_test.cpp)
+    target_link_libraries(bsnormal_tools_tests PRIVATE bsnormal_prototypes bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
     target_compile_definitions(bsnormal_tools_tests PRIVATE BSNORMAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     if(TARGET bsnormal_loop)
         target_sources(bsnormal_tools_tests PRIVATE tests/loop_subdivision_test.cpp)

@@ -1,0 +1,90 @@
+#pragma once
+// Prototype normal fields for the "Win on real assets" question (docs/prototypes.md): PN
+// (Vlachos et al. 2001) re-implemented in double, a cross-derivative averaging correction on it
+// ("Gregory"), a target from per-vertex normal Jacobians ("Gregory-Jac"), and a cubic Hermite
+// field from those Jacobians ("HermitePNJ", with or without the correction). Measuring code, not
+// library code: double precision, no storage layout, no speed.
+//
+// Every field here is C0 across the edges the library joins (both faces share both vertex
+// normals) and interpolates the library's vertex normals at the corners.
+
+#include <bsnormal/mesh.hpp>
+#include <bsnormal/normal_field.hpp>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bsnormal::prototypes {
+
+/// The base field inside each face: a cubic Bezier triangle of normals.
+enum class Base {
+    PN,       ///< PN's quadratic, degree-elevated to cubic (same field)
+    Hermite,  ///< HermitePNJ: edge controls from the fitted vertex Jacobians
+};
+
+/// What the correction term E makes of the cross-edge derivative (docs/prototypes.md, 2).
+enum class Correction {
+    None,
+    Average,   ///< both faces get the average of their two cross derivatives ("Gregory")
+    Jacobian,  ///< both faces get the vertex Jacobians' cross derivative, interpolated along the edge
+};
+
+/// How the per-vertex Jacobians are fitted to PN's edge-end derivatives (docs/prototypes.md, 3).
+struct FitOptions {
+    double normalWeight = 1.0;  ///< regularization row J n ~ 0, relative to one unit-weight edge
+    /// Robust weights: an edge i-j counts with s(n_f . n_i) s(n_g . n_i) over its faces f, g, where
+    /// s(c) = clamp((c - robustCos) / (1 - robustCos), 0, 1)^2; robustCos <= -1: no robust weights.
+    double robustCos = -2.0;
+    /// Blend toward PN per edge end: the edge control's derivative is a J e + (1 - a) d_PN with
+    /// a = 1 / (1 + (rho / blendResidual)^2), rho = |J e - d_PN| / |d_PN| (0: no blend).
+    double blendResidual = 0.0;
+};
+
+struct Variant {
+    std::string name;
+    Base base = Base::PN;
+    Correction correction = Correction::None;
+    FitOptions fit;
+};
+
+/// The constructions bsn-prototypes measures, in the order it writes them.
+std::vector<Variant> standardVariants();
+
+/// One prototype built on a mesh. The corner normals are `corners`' vertexNormal (a field built on
+/// the same mesh, which decides the vertex normals: computed, baked, split at creases).
+class PrototypeField {
+public:
+    PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant);
+
+    /// The unit normal at barycentric (u, v) of `face` (weights 1 - u - v, u, v), with the
+    /// library's hemisphere rule (a blend below the face is lifted into its plane).
+    glm::dvec3 evaluate(std::uint32_t face, glm::dvec2 barycentric) const;
+    /// The unnormalized field (base plus correction), before the hemisphere rule.
+    glm::dvec3 evaluateRaw(std::uint32_t face, glm::dvec2 barycentric) const;
+    glm::dvec3 vertexNormal(std::uint32_t face, int corner) const { return faces_[face].n[corner]; }
+
+    /// Mean over fitted vertices of the relative residual of the Jacobian fit (0 without a fit).
+    double meanFitResidual() const { return meanResidual_; }
+
+    struct Face {
+        glm::dvec3 p[3], n[3], normal;
+        std::array<glm::dvec3, 10> c;  // cubic Bezier controls, index cubicIndex(i, j, k)
+        glm::dvec3 v[3][3];            // correction: edge k (corner k -> k+1), values at t = 0, 1/2, 1
+        bool corrected = false;
+    };
+    const Face& face(std::uint32_t f) const { return faces_[f]; }
+
+private:
+    std::vector<Face> faces_;
+    double meanResidual_ = 0.0;
+};
+
+/// Index of the cubic Bezier control with exponents (i, j, k) of weights (w0, w1, w2), i+j+k = 3.
+int cubicIndex(int i, int j, int k);
+
+}  // namespace bsnormal::prototypes
