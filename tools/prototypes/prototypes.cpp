@@ -31,6 +31,31 @@ std::vector<Variant> standardVariants() {
         blend.blendResidual = r;
         v.push_back({"hpnj-g-blend" + std::to_string(int(std::lround(r * 100))), Base::Hermite, Correction::Average, blend});
     }
+    v.push_back({"hpnj-gj", Base::Hermite, Correction::Jacobian, {}});
+    FitOptions half;
+    half.constantAlpha = 0.5;
+    v.push_back({"hpnj-g-half", Base::Hermite, Correction::Average, half});
+    for (double a : {0.3, 0.7}) {
+        FitOptions fixed;
+        fixed.constantAlpha = a;
+        v.push_back({"hpnj-g-a" + std::to_string(int(std::lround(a * 100))), Base::Hermite, Correction::Average, fixed});
+    }
+    FitOptions symHalf;
+    symHalf.symmetric = true;
+    symHalf.constantAlpha = 0.5;
+    v.push_back({"hpnj-g-sym-half", Base::Hermite, Correction::Average, symHalf});
+    v.push_back({"hpnj-half", Base::Hermite, Correction::None, half});
+    v.push_back({"hpnj-gj-half", Base::Hermite, Correction::Jacobian, half});
+    FitOptions vblend;
+    vblend.blendResidual = 0.5;
+    vblend.blendPerVertex = true;
+    v.push_back({"hpnj-g-vblend50", Base::Hermite, Correction::Average, vblend});
+    FitOptions sym;
+    sym.symmetric = true;
+    v.push_back({"hpnj-g-sym", Base::Hermite, Correction::Average, sym});
+    FitOptions symBlend = sym;
+    symBlend.blendResidual = 0.5;
+    v.push_back({"hpnj-g-sym-blend50", Base::Hermite, Correction::Average, symBlend});
     FitOptions both;
     both.robustCos = 0.5;
     both.blendResidual = 0.25;
@@ -187,7 +212,8 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
     const bool needJ = variant.base == Base::Hermite || variant.correction == Correction::Jacobian;
     std::vector<glm::dmat3> jacobian(groupNormal.size(), glm::dmat3(0.0));
     std::vector<Row> rows;
-    std::vector<std::size_t> rowOf(6 * faceCount);  // (face, corner, 0: edge to k+1, 1: edge to k+2)
+    std::vector<std::size_t> rowOf(6 * faceCount);
+    std::vector<double> groupResidual;  // (face, corner, 0: edge to k+1, 1: edge to k+2)
     if (needJ) {
         const FitOptions& o = variant.fit;
         auto s = [&](double c) {
@@ -213,27 +239,58 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         }
         std::vector<glm::dmat3> A(groupNormal.size(), glm::dmat3(0.0)), B(groupNormal.size(), glm::dmat3(0.0));
         std::vector<double> total(groupNormal.size(), 0.0);
+        // Symmetric fit: a tangent frame per group, unknowns (a, b, c) of S = [a b; b c].
+        std::vector<glm::dvec3> t1(groupNormal.size()), t2(groupNormal.size());
+        for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+            const glm::dvec3& n = groupNormal[g];
+            const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+            t1[g] = glm::normalize(glm::cross(n, helper));
+            t2[g] = glm::cross(n, t1[g]);
+        }
         for (const Row& r : rows) {
-            A[r.group] += r.weight * glm::outerProduct(r.e, r.e);
-            B[r.group] += r.weight * glm::outerProduct(r.d, r.e);
             total[r.group] += r.weight * glm::dot(r.e, r.e);
+            if (!variant.fit.symmetric) {
+                A[r.group] += r.weight * glm::outerProduct(r.e, r.e);
+                B[r.group] += r.weight * glm::outerProduct(r.d, r.e);
+            } else {
+                const double x1 = glm::dot(r.e, t1[r.group]), x2 = glm::dot(r.e, t2[r.group]);
+                const double y1 = glm::dot(r.d, t1[r.group]), y2 = glm::dot(r.d, t2[r.group]);
+                const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
+                A[r.group] += r.weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+                B[r.group][0] += r.weight * (y1 * r1 + y2 * r2);  // the right-hand side, in column 0
+            }
         }
         for (std::size_t g = 0; g < groupNormal.size(); ++g) {
             if (!(total[g] > 1e-9)) continue;  // every edge dropped: J = 0 (the blend then falls back to PN)
             const glm::dvec3& n = groupNormal[g];
-            const glm::dmat3 M = A[g] + variant.fit.normalWeight * glm::outerProduct(n, n) + 1e-9 * glm::dmat3(1.0);
-            jacobian[g] = B[g] * glm::inverse(M);
+            if (!variant.fit.symmetric) {
+                const glm::dmat3 M = A[g] + variant.fit.normalWeight * glm::outerProduct(n, n) + 1e-9 * glm::dmat3(1.0);
+                jacobian[g] = B[g] * glm::inverse(M);
+            } else {
+                const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g][0];
+                jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
+                              abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+                              abc.z * glm::outerProduct(t2[g], t2[g]);
+            }
         }
         double sum = 0.0;
         std::size_t count = 0;
+        std::vector<double> groupSquares(groupNormal.size(), 0.0);
+        std::vector<int> groupRows(groupNormal.size(), 0);
         for (const Row& r : rows) {
             const double l = glm::length(r.d);
             if (l > 1e-12) {
-                sum += glm::length(jacobian[r.group] * r.e - r.d) / l;
+                const double rho = glm::length(jacobian[r.group] * r.e - r.d) / l;
+                sum += rho;
                 ++count;
+                groupSquares[r.group] += rho * rho;
+                ++groupRows[r.group];
             }
         }
         meanResidual_ = count ? sum / double(count) : 0.0;
+        groupResidual.resize(groupNormal.size());
+        for (std::size_t g = 0; g < groupNormal.size(); ++g)
+            groupResidual[g] = groupRows[g] ? std::sqrt(groupSquares[g] / groupRows[g]) : 0.0;
     }
 
     // The base: PN degree-elevated, or the Hermite controls.
@@ -260,9 +317,13 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const glm::dvec3 je = jacobian[r.group] * r.e;
                     const glm::dvec3 tangent = je - glm::dot(je, n) * n;
                     double alpha = 1.0;
-                    if (variant.fit.blendResidual > 0.0) {
+                    if (variant.fit.constantAlpha >= 0.0) {
+                        alpha = variant.fit.constantAlpha;
+                    } else if (variant.fit.blendResidual > 0.0) {
                         const double l = glm::length(r.d);
-                        const double rho = l > 1e-12 ? glm::length(je - r.d) / l : 0.0;
+                        const double rho = variant.fit.blendPerVertex ? groupResidual[r.group]
+                                           : l > 1e-12                ? glm::length(je - r.d) / l
+                                                                      : 0.0;
                         const double q = rho / variant.fit.blendResidual;
                         alpha = 1.0 / (1.0 + q * q);
                     }

@@ -43,6 +43,14 @@ struct FitOptions {
     /// Blend toward PN per edge end: the edge control's derivative is a J e + (1 - a) d_PN with
     /// a = 1 / (1 + (rho / blendResidual)^2), rho = |J e - d_PN| / |d_PN| (0: no blend).
     double blendResidual = 0.0;
+    /// With blendResidual: rho is the vertex's (the group's) root mean square relative residual
+    /// over its edges, not the edge's own.
+    bool blendPerVertex = false;
+    /// In [0, 1]: a fixed blend a for every edge end (overrides blendResidual); < 0: unused.
+    double constantAlpha = -1.0;
+    /// Fit a symmetric map of the tangent plane (a shape operator: 3 unknowns) instead of a
+    /// general 3 x 3 matrix with the normal row regularized.
+    bool symmetric = false;
 };
 
 struct Variant {
