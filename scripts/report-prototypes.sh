@@ -54,17 +54,21 @@ w('## Checks\n')
 w('Largest over the 15 meshes and both regimes: angle (degrees) to the vertex normal at the corners (clean of the '
   'hemisphere rule only where a vertex normal is above its face), C0 gap over the joined edges (suite::continuityJump, '
   'float barycentrics), and angle to the library\'s PN over all hits.\n')
-w('| construction | corner max | C0 gap max | vs library PN max |')
-w('|---|---:|---:|---:|')
+w('The C0 gap with the hemisphere rule is large for every method, the library\'s included: where a vertex normal '
+  'is below a face, the rule lifts one side only. "C0 raw" is the prototypes\' own field before the rule, in double '
+  '(nine points per joined edge).\n')
+w('| construction | corner max | C0 gap max (with the rule) | C0 raw max | vs library PN max |')
+w('|---|---:|---:|---:|---:|')
 for c in constructions:
     rs = [by[(m, g, c)] for m in meshes for g in regimes]
-    w(f"| {c} | {max(f(r,'corner_max_deg') for r in rs):.2g} | {max(f(r,'c0_joined_deg') for r in rs):.2g} | "
+    raw = '-' if c.startswith('lib-') else f"{max(f(r,'c0_raw_deg') for r in rs):.2g}"
+    w(f"| {c} | {max(f(r,'corner_max_deg') for r in rs):.2g} | {max(f(r,'c0_joined_deg') for r in rs):.2g} | {raw} | "
       f"{max(f(r,'vs_lib_pn_max_deg') for r in rs):.3g} |")
 w('')
 
 w('## Summary: ranges over the 15 meshes\n')
 w('Each cell: lowest - highest over the meshes; "wins" counts meshes with mean <= 0.90 x PN, "<= 1" meshes with '
-  'mean <= 1.0 x PN and p99 <= 1.0 x PN.\n')
+  'mean <= 1.00 x PN and p99 <= 1.00 x PN (at two decimals).\n')
 for g in regimes:
     w(f'### {g}\n')
     w('| construction | mean / PN | p99 / PN | kink / Phong | wins (<= 0.90) | <= 1 (mean and p99) | fit residual |')
@@ -75,7 +79,7 @@ for g in regimes:
         kr = [ratio(m, g, c, 'kink', 'lib-phong') for m in meshes]
         res = [f(by[(m, g, c)], 'fit_residual') for m in meshes]
         wins = sum(x <= 0.90 for x in mr)
-        ok = sum(a <= 1.0 and b <= 1.0 for a, b in zip(mr, pr))
+        ok = sum(round(a, 2) <= 1.0 and round(b, 2) <= 1.0 for a, b in zip(mr, pr))
         resc = f'{sum(res)/len(res):.3f}' if max(res) > 0 else '-'
         w(f'| {c} | {min(mr):.2f} - {max(mr):.2f} | {min(pr):.2f} - {max(pr):.2f} | {min(kr):.2f} - {max(kr):.2f} | '
           f'{wins}/15 | {ok}/15 | {resc} |')

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::fprintf(out, "family,mesh,faces,crease_deg,regime,construction,clean,mean_deg,p95_deg,p99_deg,max_deg,kink,"
-                      "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual\n");
+                      "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual,c0_raw_deg\n");
     try {
         for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
             bool any = only.empty() || only == family.name;
@@ -155,12 +155,27 @@ int main(int argc, char** argv) {
                         if (e.consistent() && libPN.vertexNormal(e.face[0], e.from[0]) == libPN.vertexNormal(e.face[1], e.from[1]) &&
                             libPN.vertexNormal(e.face[0], e.to[0]) == libPN.vertexNormal(e.face[1], e.to[1]))
                             joined.push_back(e);
-                    auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual) {
+                    auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual,
+                                   const prototypes::PrototypeField* proto = nullptr) {
                         const Figures r = measure(m, evaluate, sample, family.creaseDegrees, libPN, joined);
-                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3g,%.3g,%.4g\n",
+                        // The prototype's own C0 gap before the hemisphere rule, in double: nine points per joined edge.
+                        double raw = 0.0;
+                        if (proto)
+                            for (const suite::EdgeSides& e : joined)
+                                for (int i = 1; i <= 9; ++i) {
+                                    glm::dvec3 side[2];
+                                    for (int s = 0; s < 2; ++s) {
+                                        double w[3] = {0, 0, 0};
+                                        w[e.from[s]] = 1.0 - 0.1 * i;
+                                        w[e.to[s]] = 0.1 * i;
+                                        side[s] = proto->evaluateRaw(e.face[s], {w[1], w[2]});
+                                    }
+                                    raw = std::max(raw, degreesBetween(side[0], side[1]));
+                                }
+                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3g,%.3g,%.4g,%.3g\n",
                                      family.name.c_str(), name.c_str(), m.triangles.size(), double(family.creaseDegrees),
                                      baked ? "baked" : "angle", construction.c_str(), sample.clean, r.mean, r.p95, r.p99,
-                                     r.max, r.kink, r.c0, r.corner, r.vsLibPN, residual);
+                                     r.max, r.kink, r.c0, r.corner, r.vsLibPN, residual, raw);
                         std::fflush(out);
                     };
                     for (const auto& [label, method] :
@@ -174,7 +189,7 @@ int main(int argc, char** argv) {
                         const prototypes::PrototypeField field(m, libPN, v);
                         row(v.name,
                             [&](std::uint32_t f, glm::vec2 b) { return glm::vec3(field.evaluate(f, glm::dvec2(b))); },
-                            field.meanFitResidual());
+                            field.meanFitResidual(), &field);
                     }
                 }
                 std::fprintf(stderr, "bsn-prototypes: %s: %zu hits (%zu clean), %.1f s\n", name.c_str(), sample.hits.size(),

@@ -44,8 +44,40 @@ std::vector<Variant> standardVariants() {
     symHalf.symmetric = true;
     symHalf.constantAlpha = 0.5;
     v.push_back({"hpnj-g-sym-half", Base::Hermite, Correction::Average, symHalf});
+    for (double a : {0.35, 0.65}) {
+        FitOptions symFixed = symHalf;
+        symFixed.constantAlpha = a;
+        v.push_back({"hpnj-g-sym-a" + std::to_string(int(std::lround(a * 100))), Base::Hermite, Correction::Average, symFixed});
+    }
     v.push_back({"hpnj-half", Base::Hermite, Correction::None, half});
     v.push_back({"hpnj-gj-half", Base::Hermite, Correction::Jacobian, half});
+    for (bool byNormals : {false, true}) {
+        FitOptions guard = symHalf;
+        guard.foldDegrees[0] = byNormals ? 30.0 : 20.0;
+        guard.foldDegrees[1] = byNormals ? 60.0 : 45.0;
+        guard.foldByNormals = byNormals;
+        v.push_back({byNormals ? "hpnj-g-sym-half-foldn" : "hpnj-g-sym-half-foldd", Base::Hermite, Correction::Average, guard});
+    }
+    {
+        FitOptions guard = symHalf;
+        guard.foldDegrees[0] = 30.0;
+        guard.foldDegrees[1] = 60.0;
+        guard.foldByNormals = true;
+        guard.foldGuardsCorrection = false;
+        v.push_back({"hpnj-g-sym-half-foldn-blend", Base::Hermite, Correction::Average, guard});
+        guard.foldGuardsCorrection = true;
+        guard.foldGuardsBlend = false;
+        v.push_back({"hpnj-g-sym-half-foldn-corr", Base::Hermite, Correction::Average, guard});
+        guard.foldGuardsBlend = true;
+        guard.foldDegrees[0] = 45.0;
+        guard.foldDegrees[1] = 90.0;
+        v.push_back({"hpnj-g-sym-half-foldn90", Base::Hermite, Correction::Average, guard});
+    }
+    for (double p : {2.0, 8.0, 32.0}) {
+        FitOptions weighted = symHalf;
+        weighted.reliabilityPower = p;
+        v.push_back({"hpnj-g-sym-half-rel" + std::to_string(int(p)), Base::Hermite, Correction::Average, weighted});
+    }
     FitOptions vblend;
     vblend.blendResidual = 0.5;
     vblend.blendPerVertex = true;
@@ -189,6 +221,28 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         return {g, kg};
     };
 
+    // The fold guard's factor of face f's edge k: 1 (no fold) to 0 (a fold: PN's own edge).
+    auto keep = [&](std::uint32_t f, int k) {
+        const FitOptions& o = variant.fit;
+        if (o.foldDegrees[1] <= 0.0) return 1.0;
+        const auto [g, kg] = across(f, k);
+        const Face& F = faces_[f];
+        auto angle = [](const glm::dvec3& a, const glm::dvec3& b) {
+            return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979323846;
+        };
+        double fold = 0.0;
+        if (!o.foldByNormals) {
+            fold = g < 0 ? 0.0 : angle(F.normal, faces_[std::size_t(g)].normal);
+        } else {
+            for (int end : {k, (k + 1) % 3}) fold = std::max(fold, angle(F.n[end], F.normal));
+            if (g >= 0) {
+                const Face& G = faces_[std::size_t(g)];
+                for (int end : {kg, (kg + 1) % 3}) fold = std::max(fold, angle(G.n[end], G.normal));
+            }
+        }
+        return std::clamp((o.foldDegrees[1] - fold) / (o.foldDegrees[1] - o.foldDegrees[0]), 0.0, 1.0);
+    };
+
     // Corner groups: one vertex with one normal (a vertex split at a crease or seam has several).
     std::vector<int> group(3 * faceCount);
     std::vector<glm::dvec3> groupNormal;
@@ -327,6 +381,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                         const double q = rho / variant.fit.blendResidual;
                         alpha = 1.0 / (1.0 + q * q);
                     }
+                    if (variant.fit.foldGuardsBlend) alpha *= keep(f, k);
                     control = n + (alpha * tangent + (1.0 - alpha) * r.d) / 3.0;
                 }
                 int e[3] = {0, 0, 0};
@@ -370,14 +425,23 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const glm::dvec3 df = directional(F, wf, uf);
                     glm::dvec3 delta;
                     if (variant.correction == Correction::Average) {
-                        delta = -0.5 * (df + directional(G, wg, ug));
+                        const double p = variant.fit.reliabilityPower;
+                        auto reliability = [&](const Face& X) {
+                            if (p <= 0.0) return 1.0;
+                            double c = 1.0;
+                            for (int i = 0; i < 3; ++i) c = std::min(c, glm::dot(X.n[i], X.normal));
+                            return std::pow(std::max(1e-6, c), p);
+                        };
+                        const double rf = reliability(F), rg = reliability(G);
+                        const glm::dvec3 dg = directional(G, wg, ug);
+                        delta = (rf * df - rg * dg) / (rf + rg) - df;
                     } else {
                         const glm::dvec3 cross = 0.5 * (uf - ug);
                         const glm::dvec3 target = (1.0 - t) * (jacobian[group[3 * f + k]] * cross) +
                                                   t * (jacobian[group[3 * f + k1]] * cross);
                         delta = target - df;
                     }
-                    F.v[k][s] = height * delta;
+                    F.v[k][s] = (variant.fit.foldGuardsCorrection ? keep(f, k) : 1.0) * height * delta;
                 }
                 F.corrected = true;
             }

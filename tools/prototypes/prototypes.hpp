@@ -51,6 +51,19 @@ struct FitOptions {
     /// Fit a symmetric map of the tangent plane (a shape operator: 3 unknowns) instead of a
     /// general 3 x 3 matrix with the normal row regularized.
     bool symmetric = false;
+    /// Fold guard, per edge: an edge whose fold angle exceeds foldDegrees[1] keeps PN's own edge
+    /// derivative (a = 0) and gets no correction; below foldDegrees[0] nothing changes; between,
+    /// a and the correction fade linearly in the angle. The fold angle is the dihedral angle
+    /// (foldByNormals false) or the largest angle between an end's vertex normal and either face's
+    /// normal (true). foldDegrees[1] <= 0: no guard.
+    double foldDegrees[2] = {0.0, 0.0};
+    bool foldByNormals = false;
+    bool foldGuardsBlend = true;       ///< the guard sets a (toward PN's edge derivative)
+    bool foldGuardsCorrection = true;  ///< the guard fades the correction
+    /// Weighted averaging (Correction::Average): the common cross derivative is
+    /// (r_f D_f - r_g D_g) / (r_f + r_g), with each face's reliability r = max(1e-6, min_k n_k . n_face)^p
+    /// (p = reliabilityPower; 0: the plain average).
+    double reliabilityPower = 0.0;
 };
 
 struct Variant {
