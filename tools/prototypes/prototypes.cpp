@@ -78,6 +78,35 @@ std::vector<Variant> standardVariants() {
         weighted.reliabilityPower = p;
         v.push_back({"hpnj-g-sym-half-rel" + std::to_string(int(p)), Base::Hermite, Correction::Average, weighted});
     }
+    for (double step : {0.25, 0.75, 1.0}) {
+        FitOptions centre = symHalf;
+        centre.centreStep = step;
+        v.push_back({"hpnj-g-sym-half-c" + std::to_string(int(std::lround(step * 100))), Base::Hermite, Correction::Average, centre});
+    }
+    for (double lo : {0.25, 0.0}) {
+        FitOptions adaptive = symHalf;
+        adaptive.adaptiveStep = lo;
+        v.push_back({"hpnj-g-sym-half-cadapt" + std::to_string(int(std::lround(lo * 100))), Base::Hermite, Correction::Average, adaptive});
+    }
+    {
+        FitOptions adaptive = symHalf;
+        adaptive.adaptiveStep = 0.25;
+        adaptive.foldDegrees[0] = 45.0;
+        adaptive.foldDegrees[1] = 90.0;
+        adaptive.foldByNormals = true;
+        v.push_back({"hpnj-g-sym-half-cadapt25-foldn90", Base::Hermite, Correction::Average, adaptive});
+        FitOptions more = symHalf;
+        more.adaptiveStep = 0.25;
+        more.constantAlpha = 0.65;
+        v.push_back({"hpnj-g-sym-a65-cadapt25", Base::Hermite, Correction::Average, more});
+    }
+    {
+        FitOptions adaptive = symHalf;
+        adaptive.adaptiveStep = 0.25;
+        adaptive.spreadDegrees[0] = 10.0;
+        adaptive.spreadDegrees[1] = 25.0;
+        v.push_back({"hpnj-g-sym-half-cadapt25n", Base::Hermite, Correction::Average, adaptive});
+    }
     FitOptions vblend;
     vblend.blendResidual = 0.5;
     vblend.blendPerVertex = true;
@@ -396,6 +425,27 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
             for (int i = 3; i < 9; ++i) E += F.c[i] / 6.0;
             const glm::dvec3 V = (F.n[0] + F.n[1] + F.n[2]) / 3.0;
             F.c[9] = E + 0.5 * (E - V);
+            double step = variant.fit.centreStep;
+            if (variant.fit.adaptiveStep >= 0.0) {
+                double spread = 0.0;
+                for (int i = 0; i < 3; ++i) {
+                    const glm::dvec3 &a = F.n[i], &b = F.n[(i + 1) % 3];
+                    spread = std::max(spread, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979323846);
+                }
+                const double x = std::clamp((spread - variant.fit.spreadDegrees[0]) /
+                                                (variant.fit.spreadDegrees[1] - variant.fit.spreadDegrees[0]), 0.0, 1.0);
+                step = (1.0 - x) * variant.fit.centreStep + x * variant.fit.adaptiveStep;
+            }
+            if (step != 0.5) {
+                // The rule makes the cubic's value at the centroid E = V + (1/18) sum of the six edge
+                // derivatives, half the mean first-order step from the corners (V + (1/9) sum):
+                // here the centroid value is V + 2 centreStep (E - V).
+                const double third[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+                const glm::dvec3 target = V + 2.0 * step * (E - V);
+                F.c[9] = glm::dvec3(0.0);
+                const glm::dvec3 rest = cubicValue(F.c, third);
+                F.c[9] = (target - rest) / (6.0 / 27.0);
+            }
         }
     }
 

@@ -64,6 +64,14 @@ struct FitOptions {
     /// (r_f D_f - r_g D_g) / (r_f + r_g), with each face's reliability r = max(1e-6, min_k n_k . n_face)^p
     /// (p = reliabilityPower; 0: the plain average).
     double reliabilityPower = 0.0;
+    /// HermitePNJ's centre control: the cubic's value at the centroid is V + 2 centreStep (E - V)
+    /// (E, V: means of the edge and corner controls). 0.5 is Vlachos et al.'s rule E + (E - V)/2,
+    /// whose centroid value is E; 1 is the mean of the corners' first-order steps to the centroid.
+    double centreStep = 0.5;
+    /// Adaptive centre: when > 0, the step fades from centreStep to adaptiveStep as the largest
+    /// angle between the face's corner normals grows from spreadDegrees[0] to spreadDegrees[1].
+    double adaptiveStep = -1.0;
+    double spreadDegrees[2] = {15.0, 45.0};
 };
 
 struct Variant {
