@@ -23,6 +23,13 @@ target_compile_definitions(bsnormal_tests PRIVATE BSNORMAL_TEST_MESHES="${PROJEC
     BSNORMAL_SUZANNE="${PROJECT_SOURCE_DIR}/examples/render/models/suzanne.obj")
 catch_discover_tests(bsnormal_tests EXTRA_ARGS -w NoTests)  # a name that matches no case fails
 
+# The allocation count replaces operator new and delete for a whole program, which a sanitizer
+# that owns them (ThreadSanitizer) forbids: its own program, outside the TSan stage.
+add_executable(bsnormal_allocation_tests support/main.cpp api/allocation_test.cpp)
+target_include_directories(bsnormal_allocation_tests PRIVATE support)
+target_link_libraries(bsnormal_allocation_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2)
+catch_discover_tests(bsnormal_allocation_tests EXTRA_ARGS -w NoTests)
+
 # Tests of the steps themselves: the internal headers, and the library's objects linked directly,
 # so that they run against a shared-library build too.
 add_executable(bsnormal_internal_tests
