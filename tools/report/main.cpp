@@ -11,6 +11,7 @@
 #include "loop_subdivision.hpp"
 #include "metrics.hpp"
 #include "names.hpp"
+#include "regimes.hpp"
 #include "surfaces.hpp"
 
 #include <algorithm>
@@ -48,15 +49,8 @@ std::vector<Family> families() {
     };
 }
 
-struct Regime {
-    const char* name;
-    bool supplied;
-    VertexWeighting weighting;
-};
-constexpr Regime kRegimes[] = {{"exact", true, VertexWeighting::Angle},
-                               {"uniform", false, VertexWeighting::Uniform},
-                               {"area", false, VertexWeighting::Area},
-                               {"angle", false, VertexWeighting::Angle}};
+using suite::Regime;
+using suite::kRegimes;
 
 template <class F>
 double medianNanoseconds(int rounds, F&& run) {

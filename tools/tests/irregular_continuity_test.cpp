@@ -3,6 +3,7 @@
 // resolutions (docs/evaluation.md, section 2.1), for every method that claims it.
 
 #include "metrics.hpp"
+#include "regimes.hpp"
 #include "surfaces.hpp"
 #include "tools_test_support.hpp"
 
@@ -73,15 +74,8 @@ std::vector<suite::Surface> irregularSurfaces() {
             suite::irregularTorus(96, 24, 3)};
 }
 
-struct Regime {
-    const char* name;
-    bool supplied;
-    VertexWeighting weighting;
-};
-constexpr Regime kRegimes[] = {{"exact", true, VertexWeighting::Angle},
-                               {"uniform", false, VertexWeighting::Uniform},
-                               {"area", false, VertexWeighting::Area},
-                               {"angle", false, VertexWeighting::Angle}};
+using suite::Regime;
+using suite::kRegimes;
 
 // Tolerance. Both faces compute a float normal from the same two vertex normals (and, for PN and
 // BSpline, the same edge's terms), each in its own corner order: a few float roundings of 2^-24 =
