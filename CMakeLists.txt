@@ -49,6 +49,7 @@ set(BSNORMAL_SOURCES
     src/build/4_fans.cpp
     src/build/5_vertex_normals.cpp
     src/build/6_edge_details.cpp
+    src/build/6b_cubic_controls.cpp
     src/build/7_face_records.cpp
     src/eval/kernels.cpp
     src/io/load_mesh.cpp

@@ -14,7 +14,7 @@ namespace bsnormal::bench {
 /// The methods the benchmarks time. Their runs carry the enumerator's name, toString(method):
 /// "BM_Evaluate/BSpline/...", "BM_Build/PN/..."; scripts/report.py finds the runs by these names,
 /// never by the enum's values (whose order would then be a silent contract with the script).
-inline constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+inline constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
 
 /// "prefix/Name" for a method's runs.
 inline std::string runName(const char* prefix, Method method) {

@@ -18,7 +18,9 @@
 //   second build (src/eval/records.hpp; the vertex normals are checked to be the field's). A float
 //   blend has at most nine terms (BSpline), each at most five roundings from the record, summed in
 //   eight additions, so to first order it is off by at most 13 u times the sum of its terms'
-//   lengths, its direction by 13 u c; normalizing adds a few u. The tolerance is about 2.5 times
+//   lengths, its direction by 13 u c; normalizing adds a few u. (Method::Cubic's blend on an
+//   edge has three corner and six offset terms with a few more roundings each: within the same
+//   factor 2.5, not yet measured by fuzzing.) The tolerance is about 2.5 times
 //   the two faces' bounds together (fuzzing measured at most 1.4 u (c1 + c2)); 32 u (c1 + c2) is
 //   at least 3.8e-6 rad, 2.2e-4 degrees.
 //   An edge is checked only where the field joins its faces and the contract promises continuity,
@@ -136,6 +138,27 @@ Blend blendOf(const detail::FieldStorage& s, std::uint32_t face, const double (&
             blend.add(w[k] * w[l], int3(s.bspline[face].mid[k], double(s.midScale)));
             blend.add(w[k] * w[l] * (w[l] - w[k]), int3(s.bspline[face].skew[k], double(s.skewScale)));
             break;
+        case Method::Cubic: {
+            // The cubic Bezier triangle; its correction term is zero on the edges, where this is
+            // asked (the centre's term too, kept for completeness).
+            const detail::CubicFace& r = s.cubic[face];
+            const glm::dvec3 nl(s.vertexNormal(face, l));
+            blend.add(w[k] * w[k] * w[k], n);
+            blend.add(3.0 * w[k] * w[k] * w[l], n + int3(r.edge[k][0], double(s.edgeScale)));
+            blend.add(3.0 * w[k] * w[l] * w[l], nl + int3(r.edge[k][1], double(s.edgeScale)));
+            if (k == 0) {
+                const double x = double(r.centre) / double(detail::kUint8Max);
+                const double step = (1.0 - x) * detail::kCubicCentreStep + x * detail::kCubicAdaptiveStep;
+                glm::dvec3 corners(0.0), edges(0.0);
+                for (int i = 0; i < 3; ++i) {
+                    const glm::dvec3 ni(s.vertexNormal(face, i)), nj(s.vertexNormal(face, (i + 1) % 3));
+                    corners += ni;
+                    edges += ni + int3(r.edge[i][0], double(s.edgeScale)) + nj + int3(r.edge[i][1], double(s.edgeScale));
+                }
+                blend.add(w[0] * w[1] * w[2], (8.0 - 18.0 * step) * corners + (9.0 * step - 3.0) * edges);
+            }
+            break;
+        }
         }
     }
     return blend;
@@ -246,7 +269,7 @@ void checkContinuity(const NormalField& field, const MeshView& mesh, const Optio
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     Bytes in(data, size);
     Options options;
-    options.method = static_cast<Method>(in.take<std::uint8_t>() % 5);              // 4: invalid
+    options.method = static_cast<Method>(in.take<std::uint8_t>() % 6);              // 5: invalid
     options.weighting = static_cast<VertexWeighting>(in.take<std::uint8_t>() % 4);  // 3: invalid
     const auto flags = in.take<std::uint8_t>();
     const auto crease = in.take<std::uint8_t>();

@@ -84,7 +84,7 @@ void checkLoaded(const Mesh& mesh) {
         for (int k = 0; k < 3; ++k)
             if (t[k] >= mesh.positions.size()) broken("a triangle indexes past the vertices");
 
-    for (const Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline})
+    for (const Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline, Method::Cubic})
         checkField(mesh, mesh.view(), method);
     if (!mesh.normals.empty()) checkField(mesh, mesh.viewWithoutNormals(), Method::BSpline);
 }

@@ -11,7 +11,7 @@ namespace bsn_render {
 namespace {
 
 // bsnormal's methods as a picture's caption names them; a run spells them as the tools do
-// (suite::lowerName: "flat", "phong", "bspline", "pn").
+// (suite::lowerName: "flat", "phong", "bspline", "pn", "cubic").
 struct MethodLabel {
     bsnormal::Method method;
     std::string_view label;
@@ -19,7 +19,8 @@ struct MethodLabel {
 constexpr MethodLabel kMethodLabels[] = {{bsnormal::Method::Flat, "FLAT"},
                                          {bsnormal::Method::Phong, "PHONG"},
                                          {bsnormal::Method::BSpline, "B-SPLINE"},
-                                         {bsnormal::Method::PN, "PN"}};
+                                         {bsnormal::Method::PN, "PN"},
+                                         {bsnormal::Method::Cubic, "CUBIC"}};
 
 std::string_view labelOf(bsnormal::Method method) {
     return std::find_if(std::begin(kMethodLabels), std::end(kMethodLabels),
@@ -57,7 +58,7 @@ ShadingMethod parseMethod(std::string_view text) {
                                     std::to_string(kMaxSubdivisions));
     }
     throw std::invalid_argument("unknown method '" + std::string(text) +
-                                "' (expected flat, phong, bspline, pn or subdiv:K)");
+                                "' (expected flat, phong, bspline, pn, cubic or subdiv:K)");
 }
 
 }  // namespace bsn_render

@@ -14,7 +14,7 @@ struct ShadingMethod {
     bsnormal::Method normals = bsnormal::Method::BSpline;
     int subdivisions = 0;  ///< Loop subdivision rounds before the field is built; 0: none
 
-    /// The spelling parseMethod accepts: "flat", "phong", "bspline", "pn", "subdiv:2".
+    /// The spelling parseMethod accepts: "flat", "phong", "bspline", "pn", "cubic", "subdiv:2".
     std::string name() const;
     /// Upper-case caption for labelled pictures: "B-SPLINE", "SUBDIV X2 + PHONG".
     std::string label() const;
@@ -27,7 +27,7 @@ inline constexpr int kMaxSubdivisions = 5;
 /// The whole of `text` as a decimal integer in [low, high]; nothing if it is not one.
 std::optional<int> parseWholeNumber(std::string_view text, int low, int high);
 
-/// Parses "flat|phong|bspline|pn|subdiv:K" (K in 1..kMaxSubdivisions). Throws
+/// Parses "flat|phong|bspline|pn|cubic|subdiv:K" (K in 1..kMaxSubdivisions). Throws
 /// std::invalid_argument with a message that lists the accepted spellings.
 ShadingMethod parseMethod(std::string_view text);
 

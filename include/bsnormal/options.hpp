@@ -16,6 +16,11 @@ enum class Method : std::uint8_t {
     Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
     BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
     PN,       ///< quadratic normals of curved PN triangles (Vlachos et al. 2001), a baseline
+    /// A cubic Bezier triangle of normals from per-vertex Jacobians fitted to PN's edges, with a
+    /// cross-derivative averaging correction (docs/method.md, "The cubic method"): smooth, and
+    /// closer to the surface's normals than PN on the measured assets. Not the default yet: that
+    /// choice waits for timings and more meshes.
+    Cubic,
 };
 
 /// How computed vertex normals weight the normals of the faces around a vertex. Ignored when the
@@ -42,7 +47,7 @@ struct Hit {
     glm::vec2 barycentric;   ///< (u, v): weights of the face's second and third vertex
 };
 
-/// The enumerator's name as written in C++ ("Flat", "Phong", "BSpline", "PN"); "?" for a value
+/// The enumerator's name as written in C++ ("Flat", "Phong", "BSpline", "PN", "Cubic"); "?" for a value
 /// outside the enumeration.
 constexpr std::string_view toString(Method method) noexcept {
     switch (method) {
@@ -50,6 +55,7 @@ constexpr std::string_view toString(Method method) noexcept {
     case Method::Phong: return "Phong";
     case Method::BSpline: return "BSpline";
     case Method::PN: return "PN";
+    case Method::Cubic: return "Cubic";
     }
     return "?";
 }

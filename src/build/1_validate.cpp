@@ -28,7 +28,7 @@ std::string describe(const glm::vec3& v) {
 
 void validate(const MeshView& mesh, const Options& options) {
     if (options.method != Method::Flat && options.method != Method::Phong &&
-        options.method != Method::BSpline && options.method != Method::PN)
+        options.method != Method::BSpline && options.method != Method::PN && options.method != Method::Cubic)
         fail("Options::method has no valid value (" +
              std::to_string(static_cast<int>(options.method)) + ")");
     if (options.weighting != VertexWeighting::Uniform && options.weighting != VertexWeighting::Area &&

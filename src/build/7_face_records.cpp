@@ -135,4 +135,66 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
     }
 }
 
+void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
+                       const CubicControls& controls) {
+    double largestEdge = 0.0;
+    for (const glm::dvec3& e : controls.edge)
+        for (int i = 0; i < 3; ++i) largestEdge = std::max(largestEdge, std::abs(e[i]));
+    storage.edgeScale = float(largestEdge / double(kInt16Max));
+
+    storage.cubic.resize(storage.faceCount);
+    for (std::size_t f = 0; f < storage.faceCount; ++f) {
+        CubicFace& r = storage.cubic[f];
+        const glm::dvec3& ng = geometry.normal[f];
+        glm::dvec3 n[3], edge[6];
+        for (int k = 0; k < 3; ++k) {
+            n[k] = cubicCornerNormal(fans, 3 * f + std::size_t(k));
+            for (int i = 0; i < 3; ++i) r.normal[k][i] = float(n[k][i]);
+        }
+        // The correction's scale: the least power of two that fits the face's largest value in int16.
+        double largestCorrection = 0.0;
+        for (std::size_t i = 0; i < 9; ++i)
+            for (int j = 0; j < 3; ++j)
+                largestCorrection = std::max(largestCorrection, std::abs(controls.correction[9 * f + i][j]));
+        int exponent = 0;  // 0: no correction
+        if (largestCorrection > 0.0) {
+            int e = 0;
+            std::frexp(largestCorrection / double(kInt16Max), &e);  // largest / 32767 <= 2^e
+            exponent = std::clamp(e + kCubicCorrectionBias, 1, kCubicCorrectionLargest);
+        }
+        r.flags = static_cast<std::uint8_t>(exponent << kCubicCorrectionShift);
+        const float correctionScale = exponent ? r.correctionScale() : 0.0f;
+        // The stored values, decoded, for the hemisphere test.
+        double lowest = 1.0, largestDrop = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            for (int side = 0; side < 2; ++side) {
+                const glm::dvec3& e = controls.edge[2 * (3 * f + std::size_t(k)) + std::size_t(side)];
+                glm::dvec3 stored;
+                for (int i = 0; i < 3; ++i) {
+                    r.edge[k][side][i] = static_cast<std::int16_t>(encodeScaled(e[i], storage.edgeScale, kInt16Max));
+                    stored[i] = double(r.edge[k][side][i]) * double(storage.edgeScale);
+                }
+                edge[2 * k + side] = n[side == 0 ? k : (k + 1) % 3] + stored;
+            }
+            for (int s = 0; s < 3; ++s) {
+                const glm::dvec3& v = controls.correction[3 * (3 * f + std::size_t(k)) + std::size_t(s)];
+                glm::dvec3 stored;
+                for (int i = 0; i < 3; ++i) {
+                    r.correction[k][s][i] = static_cast<std::int16_t>(encodeScaled(v[i], correctionScale, kInt16Max));
+                    stored[i] = double(r.correction[k][s][i]) * double(correctionScale);
+                }
+                largestDrop = std::max(largestDrop, std::abs(glm::dot(stored, ng)));
+            }
+        }
+        r.centre = static_cast<std::uint8_t>(std::lround(std::clamp(controls.centre[f], 0.0, 1.0) * double(kUint8Max)));
+        const glm::dvec3 centre = cubicCentreControl(n, edge, cubicCentreStep(double(r.centre) / double(kUint8Max)));
+        lowest = std::min({glm::dot(n[0], ng), glm::dot(n[1], ng), glm::dot(n[2], ng), glm::dot(centre, ng)});
+        for (const glm::dvec3& e : edge) lowest = std::min(lowest, glm::dot(e, ng));
+        // The cubic is a convex combination of its controls on the triangle; the correction is a
+        // convex combination of its three edges' terms, each at most w V(t) with w <= 1 and
+        // |V(t)| <= 5/4 of its largest value (the quadratic through V(0), V(1/2), V(1)).
+        if (lowest - 1.25 * largestDrop < kSafeMargin) markClamped(storage, r.flags, f, geometry);
+    }
+}
+
 }  // namespace bsnormal::detail

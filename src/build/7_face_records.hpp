@@ -3,6 +3,7 @@
 
 #include "build/4_fans.hpp"
 #include "build/6_edge_details.hpp"
+#include "build/6b_cubic_controls.hpp"
 #include "build/3_face_geometry.hpp"
 #include "eval/records.hpp"
 
@@ -18,5 +19,7 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
                     std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry);
 void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                          std::span<const EdgeDetail> details);
+void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
+                       const CubicControls& controls);
 
 }  // namespace bsnormal::detail

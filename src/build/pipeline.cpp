@@ -6,6 +6,7 @@
 #include "build/4_fans.hpp"
 #include "build/5_vertex_normals.hpp"
 #include "build/6_edge_details.hpp"
+#include "build/6b_cubic_controls.hpp"
 #include "build/7_face_records.hpp"
 
 #include <numbers>
@@ -39,6 +40,13 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Opti
     // once, not per face.
     const std::vector<std::uint32_t> firstHalfEdge =
         options.method == Method::BSpline ? firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
+    if (options.method == Method::Cubic) {
+        // The cubic's controls and corrections need the faces across each edge.
+        const CubicControls controls = computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, topology);
+        topology = {};
+        buildCubicRecords(*storage, fans, geometry, controls);
+        return storage;
+    }
     topology = {};
     switch (options.method) {
     case Method::Phong:
@@ -54,6 +62,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Opti
         break;
     }
     case Method::Flat:
+    case Method::Cubic:
         break;
     }
     return storage;

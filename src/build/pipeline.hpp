@@ -11,7 +11,8 @@
 namespace bsnormal::detail {
 
 /// Everything NormalField::build does but wrap the result: validate (throws Error), topology,
-/// face geometry, fans, vertex normals, edge details (BSpline), face records.
+/// face geometry, fans, vertex normals, edge details (BSpline) or cubic controls (Cubic), face
+/// records.
 std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Options& options);
 
 }  // namespace bsnormal::detail

@@ -80,6 +80,57 @@ inline glm::vec3 bsplineBlendScalar(const BSplineFace& r, float midScale, float 
     return n;
 }
 
+// The cubic Bezier triangle of normals plus the cross-derivative correction (docs/method.md,
+// "The cubic method"). The centre control is folded into the others' weights: with the centre
+// step s, it is ((8 - 18 s) (sum of corners) + (9 s - 3) (sum of edge controls)) / 6, whose weight
+// is 6 abc; each edge control is its corner's normal plus a stored offset.
+inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Weights& w) {
+    const float x[3] = {w.a, w.b, w.c};
+    const float abc = w.a * w.b * w.c;
+    const float s = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
+                    float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
+    const float atCorner = abc * (8.0f - 18.0f * s), atEdge = abc * (9.0f * s - 3.0f);
+    glm::vec3 n(0.0f), offsets(0.0f);
+    float corner[3];
+    for (int k = 0; k < 3; ++k) corner[k] = x[k] * x[k] * x[k] + atCorner;
+    for (int k = 0; k < 3; ++k) {
+        const int l = k == 2 ? 0 : k + 1;
+        const float near = 3.0f * x[k] * x[k] * x[l] + atEdge, far = 3.0f * x[k] * x[l] * x[l] + atEdge;
+        corner[k] += near;
+        corner[l] += far;
+        const std::int16_t* a = r.edge[k][0];
+        const std::int16_t* b = r.edge[k][1];
+        offsets += near * glm::vec3(float(a[0]), float(a[1]), float(a[2])) + far * glm::vec3(float(b[0]), float(b[1]), float(b[2]));
+    }
+    for (int k = 0; k < 3; ++k) n += corner[k] * r.vertexNormal(k);
+    n += edgeScale * offsets;
+    if (r.corrected()) {
+        // E = sum_k omega_k lambda_k V_k(t_k): omega_k = a_k^2 / sum a_j^2 with a_k = w_k w_{k+1},
+        // lambda_k = w_{k+2}, t_k = w_{k+1} / (w_k + w_{k+1}). Zero on every edge.
+        float a2[3], sum = 0.0f;
+        for (int k = 0; k < 3; ++k) {
+            const float a = x[k] * x[k == 2 ? 0 : k + 1];
+            a2[k] = a * a;
+            sum += a2[k];
+        }
+        if (sum > 0.0f) {
+            glm::vec3 e(0.0f);
+            for (int k = 0; k < 3; ++k) {
+                if (a2[k] == 0.0f) continue;
+                const float next = x[k == 2 ? 0 : k + 1], along = x[k] + next;
+                const float t = along > 0.0f ? next / along : 0.5f;
+                const float weight = a2[k] / sum * x[k == 0 ? 2 : k - 1];
+                const float l0 = (1.0f - t) * (1.0f - 2.0f * t), l1 = 4.0f * t * (1.0f - t), l2 = t * (2.0f * t - 1.0f);
+                const std::int16_t(&v)[3][3] = r.correction[k];
+                for (int i = 0; i < 3; ++i)
+                    e[i] += weight * (l0 * float(v[0][i]) + l1 * float(v[1][i]) + l2 * float(v[2][i]));
+            }
+            n += r.correctionScale() * e;
+        }
+    }
+    return n;
+}
+
 #if BSNORMAL_SSE2
 // ---- SSE2 ---------------------------------------------------------------------------------
 
@@ -185,7 +236,12 @@ inline glm::vec3 evaluateBSplineScalar(const BSplineFace& r, const FieldStorage&
     return finish(bsplineBlendScalar(r, s.midScale, s.skewScale, w), r.clamped(), s, face);
 }
 
-// With SSE2 (every x86-64), the same with the vector blends; elsewhere the scalar ones.
+inline glm::vec3 evaluateCubicScalar(const CubicFace& r, const FieldStorage& s, std::uint32_t face, const Weights& w) {
+    return finish(cubicBlendScalar(r, s.edgeScale, w), r.clamped(), s, face);
+}
+
+// With SSE2 (every x86-64), the same with the vector blends; elsewhere the scalar ones. Cubic has
+// the scalar form only, for every instruction set.
 inline glm::vec3 evaluatePhong(const PhongFace& r, const FieldStorage& s, std::uint32_t face, const Weights& w) {
 #if BSNORMAL_SSE2
     return finish(phongBlendSse2(r, s.vertexNormals.data(), w), r.clamped(), s, face);

@@ -40,6 +40,8 @@ constexpr Kernel bsplineKernel = &recordKernel<BSplineFace, evaluateBSpline>;
 constexpr Kernel phongKernelScalar = &recordKernel<PhongFace, evaluatePhongScalar>;
 constexpr Kernel pnKernelScalar = &recordKernel<PNFace, evaluatePNScalar>;
 constexpr Kernel bsplineKernelScalar = &recordKernel<BSplineFace, evaluateBSplineScalar>;
+// Cubic: one scalar kernel, which every instruction set uses.
+constexpr Kernel cubicKernel = &recordKernel<CubicFace, evaluateCubicScalar>;
 
 #if BSNORMAL_AVX2
 // The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
@@ -271,6 +273,7 @@ Kernel selectKernel(const FieldStorage* storage, InstructionSet isa) noexcept {
     if (!storage) return &emptyKernel;
     const Method method = storage->method;
     if (method == Method::Flat) return &flatKernel;
+    if (method == Method::Cubic) return cubicKernel;
 #if BSNORMAL_AVX2
     if (isa == InstructionSet::Avx2)
         return method == Method::Phong ? &phongKernelAvx2 : method == Method::PN ? &pnKernelAvx2 : &bsplineKernelAvx2;

@@ -4,7 +4,8 @@
 // the kernels (eval/blend.hpp, eval/kernels.cpp) and NormalField::vertexNormal read them.
 //
 // Only the chosen method's arrays are filled. What one evaluation reads: Flat, PN and BSpline one
-// record (PN and BSpline: one 64-byte cache line), Phong a record and three vertex normals.
+// record (PN and BSpline: one 64-byte cache line), Phong a record and three vertex normals, Cubic
+// one record of two cache lines.
 
 #include <bsnormal/options.hpp>
 
@@ -12,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -85,6 +87,47 @@ struct alignas(64) BSplineFace {
 };
 static_assert(sizeof(BSplineFace) == 64);
 
+/// CubicFace::flags above kClampFlag: the exponent E of the face's correction scale 2^(E - bias),
+/// 0 for a face without a correction.
+inline constexpr int kCubicCorrectionShift = 1;
+inline constexpr int kCubicCorrectionBias = 100;
+inline constexpr int kCubicCorrectionLargest = 127;  ///< the largest E (7 bits)
+
+/// Cubic, two cache lines: a cubic Bezier triangle of normals plus a cross-derivative correction
+/// (docs/method.md, "The cubic method"). The three vertex normals (float); for edge k (corner k
+/// to corner k + 1) its two inner controls as offsets from their own corner's normal, edge[k][0]
+/// next to corner k and edge[k][1] next to corner k + 1, int16 in units of the field's edge
+/// scale (one scale per mesh: both faces of a joined edge store the same integers); the
+/// correction's values V_k at t = 0, 1/2, 1 along edge k, int16 in units of the face's own
+/// correction scale (a power of two: the correction is the face's own, and one outlier must not
+/// coarsen every other face); the centre rule's fade x in [0, 1] as x * 255; flags (kClampFlag,
+/// and the correction scale's exponent above it).
+struct alignas(64) CubicFace {
+    float normal[3][3];
+    std::int16_t edge[3][2][3];
+    std::int16_t correction[3][3][3];
+    std::uint8_t centre;
+    std::uint8_t flags;
+
+    glm::vec3 vertexNormal(int corner) const { return {normal[corner][0], normal[corner][1], normal[corner][2]}; }
+    bool clamped() const { return (flags & kClampFlag) != 0; }
+    int correctionExponent() const { return flags >> kCubicCorrectionShift; }
+    bool corrected() const { return correctionExponent() != 0; }
+    /// 2^(E - bias), built from its bits (E - bias + 127 is in [28, 154]).
+    float correctionScale() const {
+        return std::bit_cast<float>(std::uint32_t(correctionExponent() - kCubicCorrectionBias + 127) << 23);
+    }
+};
+static_assert(sizeof(CubicFace) == 128);
+
+/// Cubic's centre rule (docs/method.md, "The cubic method"): the step s of the centroid value
+/// V + 2 s (E - V) fades from kCubicCentreStep to kCubicAdaptiveStep as the largest angle between
+/// the face's corner normals grows across kCubicSpreadDegrees.
+inline constexpr double kCubicCentreStep = 0.5;
+inline constexpr double kCubicAdaptiveStep = 0.25;
+inline constexpr double kCubicSpreadDegrees[2] = {15.0, 45.0};
+inline constexpr float kUint8Max = 255.0f;
+
 struct FieldStorage {
     Method method = Method::Flat;
     std::uint32_t faceCount = 0;
@@ -93,6 +136,8 @@ struct FieldStorage {
     std::vector<PhongFace> phong;
     std::vector<PNFace> pn;
     std::vector<BSplineFace> bspline;
+    std::vector<CubicFace> cubic;
+    float edgeScale = 0.0f;  ///< Cubic: value of one unit of CubicFace::edge
     float midScale = 0.0f;   ///< BSpline: value of one unit of BSplineFace::mid
     float skewScale = 0.0f;  ///< BSpline: value of one unit of BSplineFace::skew
     /// Faces on the clamping path (PhongFace::kClampBit, kClampFlag), sorted, and their geometric
@@ -107,6 +152,7 @@ struct FieldStorage {
         case Method::Phong: return phong.data();
         case Method::PN: return pn.data();
         case Method::BSpline: return bspline.data();
+        case Method::Cubic: return cubic.data();
         }
         return nullptr;
     }
@@ -118,6 +164,7 @@ struct FieldStorage {
         case Method::Phong: return glm::vec3(vertexNormals[phong[face].index(corner)]);
         case Method::PN: return pn[face].vertexNormal(corner);
         case Method::BSpline: return bspline[face].vertexNormal(corner);
+        case Method::Cubic: return cubic[face].vertexNormal(corner);
         }
         return {0.0f, 0.0f, 1.0f};
     }
@@ -131,7 +178,7 @@ struct FieldStorage {
 
     std::size_t memoryBytes() const {
         return heapBytes(faceNormals) + heapBytes(vertexNormals) + heapBytes(phong) + heapBytes(pn) +
-               heapBytes(bspline) + heapBytes(clampedFaces) + heapBytes(clampedNormals);
+               heapBytes(bspline) + heapBytes(cubic) + heapBytes(clampedFaces) + heapBytes(clampedNormals);
     }
 
 private:

@@ -22,7 +22,7 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kSmoothMethods[] = {Method::Phong, Method::PN, Method::BSpline};
+constexpr Method kSmoothMethods[] = {Method::Phong, Method::PN, Method::BSpline, Method::Cubic};
 
 bool joined(const NormalField& field, const suite::EdgeSides& e) {
     return e.consistent() && field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&

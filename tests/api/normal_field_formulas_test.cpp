@@ -107,7 +107,7 @@ TEST_CASE("Weighting: each option gives its own vertex normal", "[weighting][for
     REQUIRE(degreesBetween(expected[0], expected[2]) > 1.0);
     const VertexWeighting weightings[3] = {VertexWeighting::Uniform, VertexWeighting::Area, VertexWeighting::Angle};
     for (int w = 0; w < 3; ++w)
-        for (Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+        for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
             INFO(toString(weightings[w]) << ", " << toString(method));
             const NormalField field = NormalField::build(mesh.viewWithoutNormals(), {method, weightings[w]});
             for (std::uint32_t f = 0; f < field.faceCount(); ++f)

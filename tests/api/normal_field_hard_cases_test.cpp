@@ -20,7 +20,7 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
 
 // Every method, every face, a grid over the closed triangle: finite and unit.
 bool allFiniteUnit(const MeshView& view, float crease = 180.0f) {
@@ -291,7 +291,7 @@ TEST_CASE("Crease angle: an edge half a degree sharper than the threshold is har
         for (const double offset : {0.5, -0.5}) {
             const float crease = float(dihedral + offset);
             INFO("dihedral " << dihedral << ", crease " << crease);
-            for (Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+            for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
                 const auto field = NormalField::build(mesh.viewWithoutNormals(), {method, {}, crease});
                 // Vertex 0 is corner 0 of face 0 and corner 1 of face 1.
                 const double apart = degreesBetween(field.vertexNormal(0, 0), field.vertexNormal(1, 1));

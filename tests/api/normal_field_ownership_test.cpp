@@ -61,7 +61,7 @@ using namespace bsnormal;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
 
 // Every face at every point of a grid, in order: what a field answers.
 std::vector<glm::vec3> allNormals(const NormalField& field) {

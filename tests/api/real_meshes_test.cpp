@@ -20,7 +20,7 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
 
 struct Counts {
     std::size_t vertices, triangles;
@@ -182,11 +182,11 @@ bool lifted(const glm::vec3& n, const glm::dvec3& ng) { return glm::dot(glm::dve
 }  // namespace
 
 // After the fold rule every vertex normal is above its faces, so a Phong or PN blend never needs
-// lifting; only the B-spline's edge terms can still dip below a face (along edges with a large
-// dihedral angle), and only there, and only for BSpline, a joined edge is checked short of the
-// lifted points.
+// lifting; only the B-spline's edge terms and the cubic's edge controls can still dip below a face
+// (along edges with a large dihedral angle), and only there, and only for BSpline and Cubic, a
+// joined edge is checked short of the lifted points.
 TEST_CASE("Real meshes: every method interpolates its vertex normals at every corner and is continuous across "
-          "every edge it joins, except where a B-spline blend is lifted above its face",
+          "every edge it joins, except where a B-spline or cubic blend is lifted above its face",
           "[real][properties]") {
     std::vector<std::filesystem::path> files = {test::suzanne()};
     for (const auto& entry : std::filesystem::directory_iterator(test::meshDir()))
@@ -198,7 +198,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals at every co
         std::vector<MeshView> views = {mesh.viewWithoutNormals()};
         if (!mesh.normals.empty()) views.push_back(mesh.view());
         for (const MeshView& view : views)
-            for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+            for (const Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
                 INFO(file.filename().string() << ", " << toString(method) << ", file normals " << !view.normals.empty());
                 const NormalField field = NormalField::build(view, {method});
                 double atCorner = 0.0, lowest = 1.0, jump = 0.0;
@@ -221,7 +221,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals at every co
                     for (float t = 0.0f; t <= 1.0f; t += 0.125f) {
                         const glm::vec3 a = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
                         const glm::vec3 b = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
-                        if (method == Method::BSpline && (lifted(a, n0) || lifted(b, n1))) {
+                        if ((method == Method::BSpline || method == Method::Cubic) && (lifted(a, n0) || lifted(b, n1))) {
                             anyLifted = true;
                             continue;
                         }
@@ -243,6 +243,6 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals at every co
     // The exception is rare: 19 joined edges over these meshes have a lifted B-spline point.
     CHECK(liftedEdges > 0);
     CHECK(liftedEdges <= 40);
-    INFO("edges with a lifted B-spline point: " << liftedEdges << " of " << checkedEdges << " joined");
+    INFO("edges with a lifted B-spline or cubic point: " << liftedEdges << " of " << checkedEdges << " joined");
     CHECK(liftedEdges < checkedEdges / 1000);
 }

@@ -72,7 +72,7 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
     std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
     std::size_t clampedFaces = 0;
     for (const Mesh& mesh : {sphere.mesh, suite::torus(24, 8).mesh})
-        for (Method method : {Method::Phong, Method::PN, Method::BSpline})
+        for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic})
             for (bool supplied : {true, false}) {
                 const auto field =
                     detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
@@ -120,4 +120,5 @@ TEST_CASE("Records: each method keeps only what it reads", "[kernels][memory]") 
     CHECK(perFace(Method::Phong) == 12.0 + 16.0 * fans / faces);  // three indices, and the normals
     CHECK(perFace(Method::PN) == 64.0);                        // one cache line, self-contained
     CHECK(perFace(Method::BSpline) == 64.0);
+    CHECK(perFace(Method::Cubic) == 128.0);  // two cache lines, self-contained
 }

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
                 const double truthKink[2] = {suite::realTruthKink(asset.computed, dense, family.creaseDegrees),
                                              suite::realTruthKink(asset.baked, dense, family.creaseDegrees)};
                 for (const Regime& regime : kRegimes)
-                    for (Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline}) {
+                    for (Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
                         // Flat ignores vertex normals: measured once, on the positions-only file.
                         if (method == Method::Flat && (regime.baked || regime.weighting != VertexWeighting::Angle)) continue;
                         const Mesh& m = regime.baked ? asset.baked : asset.computed;

@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
 
             for (const Regime& regime : kRegimes) {
                 const MeshView view = regime.supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals();
-                for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN}) {
+                for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic}) {
                     // Flat ignores vertex normals: measured once, with the default weighting.
                     if (method == Method::Flat && (regime.supplied || regime.weighting != Options{}.weighting)) continue;
                     const Options options{method, regime.weighting, surface.creaseAngleDegrees};

@@ -112,7 +112,7 @@ TEST_CASE("Irregular meshes: Phong, PN and BSpline give the same normal from bot
     for (const suite::Surface& s : irregularSurfaces()) {
         const auto edges = suite::smoothEdges(s.mesh, s.smoothFaces, s.creaseAngleDegrees);
         for (const Regime& regime : kRegimes)
-            for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+            for (const Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
                 INFO(s.name << ", " << regime.name << " normals, " << toString(method));
                 const MeshView view = regime.supplied ? s.mesh.view() : s.mesh.viewWithoutNormals();
                 const NormalField field = NormalField::build(view, {method, regime.weighting, s.creaseAngleDegrees});
@@ -140,7 +140,7 @@ TEST_CASE("Irregular meshes: a supplied normal turned below its faces gives way 
     for (const glm::uvec3& t : s.mesh.triangles) faces += t[0] == v || t[1] == v || t[2] == v;
     REQUIRE(faces == 5);
     const auto edges = suite::smoothEdges(s.mesh, s.smoothFaces, s.creaseAngleDegrees);
-    for (const Method method : {Method::Phong, Method::PN, Method::BSpline}) {
+    for (const Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
         INFO(toString(method));
         const NormalField field = NormalField::build(s.mesh.view(), {method});
         // The five corners at v take their faces' normals, and interpolate them.

@@ -159,7 +159,7 @@ TEST_CASE("Real assets: a small run gives finite figures", "[realasset]") {
     CHECK(sample.nearCrease > 0);  // fandisk's creases are sampled
     CHECK(sample.clean > 3000);
     for (const Mesh* m : {&asset.computed, &asset.baked})
-        for (Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline}) {
+        for (Method method : {Method::Flat, Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
             INFO(int(method));
             const NormalField field = NormalField::build(m == &asset.baked ? m->view() : m->viewWithoutNormals(),
                                                          {method, VertexWeighting::Angle, 40.0f});

@@ -6,9 +6,10 @@ using namespace bsn_render;
 using Catch::Matchers::Contains;
 
 TEST_CASE("parseMethod: every spelling maps to its method and back", "[method]") {
-    for (const char* name : {"flat", "phong", "bspline", "pn", "subdiv:1", "subdiv:5"}) CHECK(parseMethod(name).name() == name);
+    for (const char* name : {"flat", "phong", "bspline", "pn", "cubic", "subdiv:1", "subdiv:5"}) CHECK(parseMethod(name).name() == name);
     CHECK(parseMethod("flat").normals == bsnormal::Method::Flat);
     CHECK(parseMethod("pn").normals == bsnormal::Method::PN);
+    CHECK(parseMethod("cubic").normals == bsnormal::Method::Cubic);
     const ShadingMethod subdivided = parseMethod("subdiv:2");
     CHECK(subdivided.normals == bsnormal::Method::Phong);  // the paper's baseline: subdivide, then Phong
     CHECK(subdivided.subdivisions == 2);

@@ -1,0 +1,280 @@
+#include "build/6b_cubic_controls.hpp"
+
+#include "build/pn_mid_edge.hpp"
+#include "common/indices.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <numeric>
+
+namespace bsnormal::detail {
+namespace {
+
+double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
+}
+
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// v, scaled down to length `limit` if longer; zero if not finite.
+glm::dvec3 limited(const glm::dvec3& v, double limit) {
+    if (!finite(v)) return glm::dvec3(0.0);
+    const double l = glm::length(v);
+    return l > limit ? v * (limit / l) : v;
+}
+
+// One face's cubic in double: controls in the order corners 0..2, edge k's controls [3 + 2 k]
+// (next to corner k) and [4 + 2 k] (next to corner k + 1), centre [9]; exponents of the weights.
+struct Cubic {
+    std::array<glm::dvec3, 10> c;
+};
+struct Exponents {
+    int e[3];
+};
+constexpr Exponents kExponents[10] = {{{3, 0, 0}}, {{0, 3, 0}}, {{0, 0, 3}}, {{2, 1, 0}}, {{1, 2, 0}},
+                                      {{0, 2, 1}}, {{0, 1, 2}}, {{1, 0, 2}}, {{2, 0, 1}}, {{1, 1, 1}}};
+
+double power(double x, int n) {
+    double r = 1.0;
+    for (int i = 0; i < n; ++i) r *= x;
+    return r;
+}
+
+// Bernstein polynomial of exponents e (degree 2 or 3) at weights w.
+double bernstein(const int e[3], const double w[3]) {
+    constexpr double factorial[4] = {1.0, 1.0, 2.0, 6.0};
+    const int n = e[0] + e[1] + e[2];
+    return factorial[n] / (factorial[e[0]] * factorial[e[1]] * factorial[e[2]]) * power(w[0], e[0]) *
+           power(w[1], e[1]) * power(w[2], e[2]);
+}
+
+// The derivative of the cubic in weight a (of the 3-variable polynomial).
+glm::dvec3 partial(const Cubic& f, const double w[3], int a) {
+    glm::dvec3 d(0.0);
+    for (int i = 0; i < 10; ++i) {
+        if (kExponents[i].e[a] == 0) continue;
+        int b[3] = {kExponents[i].e[0], kExponents[i].e[1], kExponents[i].e[2]};
+        --b[a];
+        d += 3.0 * bernstein(b, w) * f.c[std::size_t(i)];
+    }
+    return d;
+}
+
+// The derivative of the cubic along the in-plane direction u of a face with points p, unit normal n.
+glm::dvec3 directional(const Cubic& f, const glm::dvec3 p[3], const glm::dvec3& n, const double w[3],
+                       const glm::dvec3& u) {
+    const double twiceArea = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    glm::dvec3 d(0.0);
+    for (int a = 0; a < 3; ++a) {
+        const glm::dvec3 gradient = glm::cross(n, p[(a + 2) % 3] - p[(a + 1) % 3]) / twiceArea;
+        d += glm::dot(gradient, u) * partial(f, w, a);
+    }
+    return d;
+}
+
+}  // namespace
+
+glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner) {
+    return glm::dvec3(glm::vec3(fans.normal[fans.fanOfCorner[corner]]));
+}
+
+glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], double s) {
+    // The centroid's Bernstein weights: 1/27 per corner, 3/27 per edge control, 6/27 the centre.
+    const glm::dvec3 corners = n[0] + n[1] + n[2];
+    const glm::dvec3 edges = edge[0] + edge[1] + edge[2] + edge[3] + edge[4] + edge[5];
+    return ((8.0 - 18.0 * s) * corners + (9.0 * s - 3.0) * edges) / 6.0;
+}
+
+CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology) {
+    const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
+    auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
+    std::vector<glm::dvec3> normal(cornerCount);
+    for (std::size_t c = 0; c < cornerCount; ++c) normal[c] = cubicCornerNormal(fans, c);
+
+    // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
+    // (supplied normals across a crease) share one, so that the fit sees all their edges.
+    std::vector<std::uint32_t> groupOfFan(fans.count());
+    std::vector<glm::dvec3> groupNormal;
+    {
+        auto key = [&](std::uint32_t fan) {
+            const glm::vec3 n(fans.normal[fan]);
+            std::array<std::uint32_t, 4> k{fans.vertexOfFan[fan], 0, 0, 0};
+            std::memcpy(&k[1], &n.x, 4);
+            std::memcpy(&k[2], &n.y, 4);
+            std::memcpy(&k[3], &n.z, 4);
+            return k;
+        };
+        std::vector<std::uint32_t> order(fans.count());
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            if (i == 0 || key(order[i]) != key(order[i - 1])) groupNormal.emplace_back(glm::vec3(fans.normal[order[i]]));
+            groupOfFan[order[i]] = std::uint32_t(groupNormal.size() - 1);
+        }
+    }
+    auto groupOf = [&](std::size_t corner) { return groupOfFan[fans.fanOfCorner[corner]]; };
+
+    // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
+    // normal at both of its ends (the edges the field is continuous across).
+    std::vector<std::uint32_t> joined(cornerCount, kNone);
+    for (std::uint32_t e = 0; e < topology.edgeCount(); ++e) {
+        const auto h = topology.halfEdgesOf(e);
+        if (h.size() != 2) continue;
+        const std::uint32_t a = h[0], b = h[1];
+        if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
+            vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
+            continue;
+        if (normal[a] != normal[nextCorner(b)] || normal[nextCorner(a)] != normal[b]) continue;
+        joined[a] = b;
+        joined[b] = a;
+    }
+
+    // The symmetric Jacobian fit (docs/method.md, "The cubic method"): per group, the symmetric
+    // map S of its tangent plane that best takes each edge e from the vertex to PN's derivative
+    // d = 2 (m - n) along it, weights 1 / (2 |e|^2) (each face gives both its edges at the corner).
+    const std::size_t groups = groupNormal.size();
+    std::vector<glm::dvec3> t1(groups), t2(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+        const glm::dvec3& n = groupNormal[g];
+        const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        t1[g] = glm::normalize(glm::cross(n, helper));
+        t2[g] = glm::cross(n, t1[g]);
+    }
+    std::vector<glm::dmat3> jacobian(groups, glm::dmat3(0.0));
+    {
+        std::vector<glm::dmat3> A(groups, glm::dmat3(0.0));
+        std::vector<glm::dvec3> B(groups, glm::dvec3(0.0));
+        std::vector<double> total(groups, 0.0);
+        for (std::size_t c = 0; c < cornerCount; ++c)
+            for (int side = 0; side < 2; ++side) {
+                const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
+                const glm::dvec3 e = position(j) - position(c);
+                const double ee = glm::dot(e, e);
+                if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
+                const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                const double weight = 0.5 / ee;
+                const std::uint32_t g = groupOf(c);
+                total[g] += weight * ee;
+                const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
+                const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
+                const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
+                A[g] += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+                B[g] += weight * (y1 * r1 + y2 * r2);
+            }
+        for (std::size_t g = 0; g < groups; ++g) {
+            if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
+            const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g];
+            if (!finite(abc)) continue;
+            jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
+                          abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+                          abc.z * glm::outerProduct(t2[g], t2[g]);
+        }
+    }
+
+    CubicControls out;
+    // The edge controls: n + (S e (in n's tangent plane) + d) / 6, half the fit's step and half PN's.
+    out.edge.assign(2 * cornerCount, glm::dvec3(0.0));
+    auto offset = [&](std::size_t from, std::size_t to) {
+        const glm::dvec3 e = position(to) - position(from);
+        const glm::dvec3& n = normal[from];
+        const glm::dvec3 d = limited(2.0 * (pnMidEdgeNormal(position(from), n, position(to), normal[to]) - n), kCubicLargestStep);
+        const glm::dvec3 je = jacobian[groupOf(from)] * e;
+        const glm::dvec3 tangent = limited(je - glm::dot(je, n) * n, kCubicLargestStep);
+        return (0.5 * tangent + 0.5 * d) / 3.0;
+    };
+    for (std::size_t c = 0; c < cornerCount; ++c) {
+        const std::uint32_t other = joined[c];
+        if (other != kNone && other < c) {  // the lower half-edge's, in this direction
+            out.edge[2 * c] = out.edge[2 * std::size_t(other) + 1];
+            out.edge[2 * c + 1] = out.edge[2 * std::size_t(other)];
+            continue;
+        }
+        const std::size_t next = nextCorner(std::uint32_t(c));
+        out.edge[2 * c] = offset(c, next);
+        out.edge[2 * c + 1] = offset(next, c);
+    }
+
+    // The centre rule's fade: the largest angle between the face's corner normals.
+    out.centre.resize(faceCount);
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        double spread = 0.0;
+        for (int k = 0; k < 3; ++k) spread = std::max(spread, angleDegrees(normal[3 * f + k], normal[3 * f + (k + 1) % 3]));
+        out.centre[f] = std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
+    }
+
+    // Every face's cubic, for the correction.
+    auto cubicOf = [&](std::size_t f) {
+        Cubic q;
+        glm::dvec3 n[3], edge[6];
+        for (int k = 0; k < 3; ++k) {
+            n[k] = normal[3 * f + k];
+            q.c[std::size_t(k)] = n[k];
+        }
+        for (int k = 0; k < 3; ++k) {
+            edge[2 * k] = n[k] + out.edge[2 * (3 * f + k)];
+            edge[2 * k + 1] = n[(k + 1) % 3] + out.edge[2 * (3 * f + k) + 1];
+        }
+        // Edge k's controls in the exponent table's order: (2,1,0) (1,2,0) (0,2,1) (0,1,2) (1,0,2) (2,0,1).
+        q.c[3] = edge[0];
+        q.c[4] = edge[1];
+        q.c[5] = edge[2];
+        q.c[6] = edge[3];
+        q.c[7] = edge[4];
+        q.c[8] = edge[5];
+        q.c[9] = cubicCentreControl(n, edge, cubicCentreStep(out.centre[f]));
+        return q;
+    };
+
+    // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
+    // average of their two cross derivatives; V = (face height) x (the change face f needs).
+    out.correction.assign(3 * cornerCount, glm::dvec3(0.0));
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        glm::dvec3 pf[3];
+        for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
+        const Cubic F = cubicOf(f);
+        for (int k = 0; k < 3; ++k) {
+            const std::size_t c = 3 * f + std::size_t(k);
+            if (joined[c] == kNone) continue;
+            const std::size_t g = joined[c] / 3;
+            const int kg = int(joined[c] % 3);
+            if (geometry.degenerate(f) || geometry.degenerate(g)) continue;
+            glm::dvec3 pg[3];
+            for (int i = 0; i < 3; ++i) pg[i] = position(3 * g + std::size_t(i));
+            const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
+            const glm::dvec3 chord = pf[k1] - pf[k];
+            const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], chord));
+            const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
+            const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
+            if (!(height > 0.0) || !std::isfinite(height)) continue;
+            const Cubic G = cubicOf(g);
+            const double ts[3] = {0.0, 0.5, 1.0};
+            glm::dvec3 v[3];
+            bool ok = true;
+            for (int s = 0; s < 3; ++s) {
+                double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
+                wf[k] = 1.0 - ts[s];
+                wf[k1] = ts[s];
+                wg[kg] = ts[s];  // g runs the edge the other way
+                wg[kg1] = 1.0 - ts[s];
+                const glm::dvec3 df = directional(F, pf, geometry.normal[f], wf, uf);
+                const glm::dvec3 dg = directional(G, pg, geometry.normal[g], wg, ug);
+                v[s] = height * (0.5 * (df - dg) - df);
+                ok = ok && finite(v[s]);
+            }
+            if (!ok) continue;
+            for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
+        }
+    }
+    return out;
+}
+
+}  // namespace bsnormal::detail

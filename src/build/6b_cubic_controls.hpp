@@ -1,0 +1,53 @@
+#pragma once
+// Step 6b, Method::Cubic only: the cubic Bezier controls of every face and the cross-derivative
+// correction of every joined edge (docs/method.md, "The cubic method"). Runs on the final fans
+// (the fold rule of step 5 already ran) and before the topology is freed.
+
+#include "build/2_topology.hpp"
+#include "build/3_face_geometry.hpp"
+#include "build/4_fans.hpp"
+
+#include "eval/records.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace bsnormal::detail {
+
+/// What step 7 encodes into CubicFace records, in double. Corner c = 3 f + k, half-edge c runs
+/// from corner c to the next corner of its face (common/indices.hpp).
+struct CubicControls {
+    /// Per half-edge, two inner controls of its edge as offsets from their own corner's normal:
+    /// [2 c] next to corner c, [2 c + 1] next to the next corner. Both half-edges of a joined edge
+    /// hold the same two values, bit for bit (computed once, for the lower half-edge).
+    std::vector<glm::dvec3> edge;
+    /// Per half-edge, the correction V at t = 0, 1/2, 1 along it ([3 c + i]); zero where the edge
+    /// is not joined.
+    std::vector<glm::dvec3> correction;
+    /// Per face, the centre rule's fade x in [0, 1] (0: step kCubicCentreStep, 1: kCubicAdaptiveStep).
+    std::vector<double> centre;
+};
+
+/// The corner normals the cubic interpolates: the fans' normals rounded to float, as the records
+/// keep them.
+glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner);
+
+/// The largest length kept of a fitted tangent step S e (PN's own step 2 (m - n) is at most 4):
+/// bounds the records' per-mesh edge scale where a fit on degenerate geometry runs away.
+inline constexpr double kCubicLargestStep = 4.0;
+
+CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology);
+
+/// The centre control of a face from its corner normals n, its six edge controls (absolute, in the
+/// order edge 0 next to corner 0, next to corner 1, edge 1 ..., edge 2 ...) and its step s: the
+/// control that makes the cubic's value at the centroid V + 2 s (E - V), with V and E the means of
+/// the corner and edge controls.
+glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], double step);
+
+/// The step s of the centre rule for the fade x.
+inline double cubicCentreStep(double x) { return (1.0 - x) * kCubicCentreStep + x * kCubicAdaptiveStep; }
+
+}  // namespace bsnormal::detail
