@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <random>
 
@@ -121,4 +122,32 @@ TEST_CASE("Records: each method keeps only what it reads", "[kernels][memory]") 
     CHECK(perFace(Method::PN) == 64.0);                        // one cache line, self-contained
     CHECK(perFace(Method::BSpline) == 64.0);
     CHECK(perFace(Method::Cubic) == 128.0);  // two cache lines, self-contained
+}
+
+TEST_CASE("Cubic records: both faces of a joined edge store the same edge controls, bit for bit", "[kernels][cubic]") {
+    for (const Mesh& mesh : {suite::irregularTorus(24, 8, 5).mesh, suite::jitteredIcosphere(2, 3).mesh, suite::cube(3).mesh})
+        for (const bool supplied : {false, true}) {
+            const auto storage = detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {Method::Cubic});
+            std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, int>> byDirectedEdge;
+            for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int k = 0; k < 3; ++k) byDirectedEdge[{mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]}] = {f, k};
+            std::size_t joined = 0, different = 0;
+            for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const int l = (k + 1) % 3;
+                    const auto other = byDirectedEdge.find({mesh.triangles[f][l], mesh.triangles[f][k]});
+                    if (other == byDirectedEdge.end()) continue;
+                    const auto [g, kg] = other->second;
+                    if (storage->vertexNormal(f, k) != storage->vertexNormal(g, (kg + 1) % 3) ||
+                        storage->vertexNormal(f, l) != storage->vertexNormal(g, kg))
+                        continue;
+                    ++joined;
+                    const detail::CubicFace &a = storage->cubic[f], &b = storage->cubic[g];
+                    for (int i = 0; i < 3; ++i)
+                        different += a.edge[k][0][i] != b.edge[kg][1][i] || a.edge[k][1][i] != b.edge[kg][0][i];
+                }
+            INFO("supplied normals " << supplied);
+            CHECK(joined > 100);
+            CHECK(different == 0);
+        }
 }
