@@ -52,9 +52,10 @@ public:
     /// one whose two faces give the same vertexNormal at both of its ends (smooth edges, short of
     /// folds: where a vertex normal would point below a face, that face's corner gets its own face
     /// normal at build time and its edges there are not joined; docs/method.md, section 2,
-    /// "Folds"). The one exception is Method::BSpline where its edge terms would send the blend
-    /// below the face: there it is lifted into the face plane, which agrees with neither neighbour
-    /// (docs/method.md, section 7, "The hemisphere"); Phong's blend never needs it.
+    /// "Folds"). The one exception is Method::BSpline and Method::Cubic where their edge terms
+    /// would send the blend below the face: there it is lifted into the face plane, which agrees
+    /// with neither neighbour (docs/method.md, sections 7 and 10); Phong's and PN's blends never
+    /// need it.
     glm::vec3 evaluateNormal(std::uint32_t face, glm::vec2 barycentric) const noexcept {
         // The build's method, without a switch per hit. The record (records_ + face) and the
         // field's scales or normal table (through storage_) are loaded side by side: the record,

@@ -34,9 +34,11 @@ struct CubicControls {
 /// keep them.
 glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner);
 
-/// The largest length kept of a fitted tangent step S e (PN's own step 2 (m - n) is at most 4):
-/// bounds the records' per-mesh edge scale where a fit on degenerate geometry runs away.
-inline constexpr double kCubicLargestStep = 4.0;
+/// The largest length kept of a fitted tangent step S e: bounds the records' per-mesh edge scale
+/// where a fit on degenerate geometry runs away. PN's own step 2 (m - n) is at most 4, but fitted
+/// steps reach beyond 4 on the coarse armadillos and teapots of data/realasset (a bound of 4 moved
+/// single faces there by up to 16 degrees from the prototype); none reaches 64.
+inline constexpr double kCubicLargestStep = 64.0;
 
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                    const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology);

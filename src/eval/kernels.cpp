@@ -42,6 +42,8 @@ constexpr Kernel pnKernelScalar = &recordKernel<PNFace, evaluatePNScalar>;
 constexpr Kernel bsplineKernelScalar = &recordKernel<BSplineFace, evaluateBSplineScalar>;
 // Cubic: one scalar kernel, which every instruction set uses.
 constexpr Kernel cubicKernel = &recordKernel<CubicFace, evaluateCubicScalar>;
+// How far ahead evaluateMany prefetches Cubic's records (both of their cache lines).
+constexpr std::size_t kCubicPrefetchDistance = 8;
 
 #if BSNORMAL_AVX2
 // The same arithmetic with AVX2 + FMA (three-operand forms, sign-extending loads, fused
@@ -295,6 +297,23 @@ void evaluateMany(const FieldStorage& s, std::span<const Hit> hits, std::span<gl
         if (s.method == Method::Phong) return phongManyAvx2(s, hits, normals.data());
     }
 #endif
+    if (s.method == Method::Cubic) {
+        // One scalar kernel for every instruction set; its two-line records are prefetched ahead
+        // for scattered hits (the kernel is long enough that the processor cannot run far enough
+        // ahead to overlap the misses by itself).
+        const CubicFace* records = s.cubic.data();
+        for (std::size_t i = 0; i < hits.size(); ++i) {
+#if defined(__GNUC__) || defined(__clang__)
+            if (i + kCubicPrefetchDistance < hits.size()) {
+                const char* ahead = reinterpret_cast<const char*>(records + hits[i + kCubicPrefetchDistance].face);
+                __builtin_prefetch(ahead);
+                __builtin_prefetch(ahead + 64);
+            }
+#endif
+            normals[i] = cubicKernel(records, &s, hits[i].face, hits[i].barycentric);
+        }
+        return;
+    }
     // The per-hit kernels, called through one pointer chosen here.
     const Kernel kernel = selectKernel(&s, isa);
     const void* records = s.records();
