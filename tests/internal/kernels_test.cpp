@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <random>
 
@@ -72,7 +73,7 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
     std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
     std::size_t clampedFaces = 0;
     for (const Mesh& mesh : {sphere.mesh, suite::torus(24, 8).mesh})
-        for (Method method : {Method::Phong, Method::PN, Method::BSpline})
+        for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic})
             for (bool supplied : {true, false}) {
                 const auto field =
                     detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
@@ -120,4 +121,33 @@ TEST_CASE("Records: each method keeps only what it reads", "[kernels][memory]") 
     CHECK(perFace(Method::Phong) == 12.0 + 16.0 * fans / faces);  // three indices, and the normals
     CHECK(perFace(Method::PN) == 64.0);                        // one cache line, self-contained
     CHECK(perFace(Method::BSpline) == 64.0);
+    CHECK(perFace(Method::Cubic) == 128.0);  // two cache lines, self-contained
+}
+
+TEST_CASE("Cubic records: both faces of a joined edge store the same edge controls, bit for bit", "[kernels][cubic]") {
+    for (const Mesh& mesh : {suite::irregularTorus(24, 8, 5).mesh, suite::jitteredIcosphere(2, 3).mesh, suite::cube(3).mesh})
+        for (const bool supplied : {false, true}) {
+            const auto storage = detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {Method::Cubic});
+            std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, int>> byDirectedEdge;
+            for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int k = 0; k < 3; ++k) byDirectedEdge[{mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]}] = {f, k};
+            std::size_t joined = 0, different = 0;
+            for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const int l = (k + 1) % 3;
+                    const auto other = byDirectedEdge.find({mesh.triangles[f][l], mesh.triangles[f][k]});
+                    if (other == byDirectedEdge.end()) continue;
+                    const auto [g, kg] = other->second;
+                    if (storage->vertexNormal(f, k) != storage->vertexNormal(g, (kg + 1) % 3) ||
+                        storage->vertexNormal(f, l) != storage->vertexNormal(g, kg))
+                        continue;
+                    ++joined;
+                    const detail::CubicFace &a = storage->cubic[f], &b = storage->cubic[g];
+                    for (int i = 0; i < 3; ++i)
+                        different += a.edge[k][0][i] != b.edge[kg][1][i] || a.edge[k][1][i] != b.edge[kg][0][i];
+                }
+            INFO("supplied normals " << supplied);
+            CHECK(joined > 100);
+            CHECK(different == 0);
+        }
 }
