@@ -56,7 +56,7 @@ void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcep
 using namespace bsnormal;
 
 namespace {
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN};
+constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
 }  // namespace
 
 TEST_CASE("Evaluation allocates nothing: evaluateNormal, evaluateNormals, vertexNormal, shadowRayOrigin",
