@@ -24,10 +24,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 EXACT = 1e-4  # degrees: below this a mean error is float rounding, not method error
-METHODS = ["flat", "phong", "bspline", "pn", "loop1", "loop2"]
-LABEL = {"flat": "Flat", "phong": "Phong", "bspline": "BSpline", "pn": "PN",
+METHODS = ["flat", "phong", "bspline", "pn", "cubic", "loop1", "loop2"]
+LABEL = {"flat": "Flat", "phong": "Phong", "bspline": "BSpline", "pn": "PN", "cubic": "Cubic",
          "loop1": "Loop x1 + Phong", "loop2": "Loop x2 + Phong"}
-COLORS = {"flat": "#888888", "phong": "#1f77b4", "bspline": "#d62728", "pn": "#2ca02c", "loop1": "#9467bd",
+COLORS = {"flat": "#888888", "phong": "#1f77b4", "bspline": "#d62728", "pn": "#2ca02c", "cubic": "#ff7f0e",
+          "loop1": "#9467bd",
           "loop2": "#8c564b"}
 REGIMES = ["exact", "uniform", "area", "angle"]
 WEIGHTINGS = ["uniform", "area", "angle"]
@@ -37,7 +38,7 @@ ERROR_TARGETS = [("torus 48x12", 0.75, True), ("torus 24x8", 0.75, True), ("elli
                  ("UV sphere", 1.0, False), ("icosphere", 1.0, False), ("cylinder", 1.0, False)]
 # The methods the benchmarks time, by the names their runs carry (kMethods in
 # benchmarks/benchmark_meshes.hpp): "BM_Evaluate/BSpline/coherent:1/faces:50000".
-BENCH_NAME = {"flat": "Flat", "phong": "Phong", "bspline": "BSpline", "pn": "PN"}
+BENCH_NAME = {"flat": "Flat", "phong": "Phong", "bspline": "BSpline", "pn": "PN", "cubic": "Cubic"}
 EVALUATE_SIZES = [1000, 10000, 50000, 100000, 1000000]
 BUILD_SIZES = [1000, 10000, 100000, 1000000, 4000000]
 PLOT = "results/speed_vs_error.png"  # relative to OUT_DIR, as the page links it
@@ -445,7 +446,7 @@ def misses_section(misses, notes):
 
 # ---- Real assets (bsn-realasset's CSV) ----------------------------------------------------------
 
-REAL_METHODS = ["flat", "phong", "pn", "bspline"]
+REAL_METHODS = ["flat", "phong", "pn", "bspline", "cubic"]
 REAL_REGIMES = ["any", "uniform", "area", "angle", "baked"]
 # data/realasset/README.md, "Figures measured outside this repository" (commit dc705f9): ranges over
 # the 15 coarse meshes of PN/Phong, BSpline/Phong and BSpline/PN mean error and BSpline/Phong kink.
@@ -481,6 +482,29 @@ def real_ratios(rows, mesh, regime):
         return None
     return (n["mean_deg"] / p["mean_deg"], b["mean_deg"] / p["mean_deg"], b["mean_deg"] / n["mean_deg"],
             b["kink"] / p["kink"], n["kink"] / p["kink"], b["kink"] / n["kink"])
+
+
+def cubic_targets(rows, meshes):
+    """Method::Cubic against the real-asset issue's targets: mean <= 0.90 x PN (never above 1.0),
+    p99 <= PN's, kink <= 0.20 x Phong's."""
+    lines = ["", "### Method::Cubic against the targets", "",
+             "Ranges over the meshes of Cubic / PN (mean error, p99) and Cubic / Phong (kink), and on how many meshes",
+             "each target holds (mean <= 0.90 x PN; mean <= 1.00 x PN; p99 <= PN's; kink <= 0.20 x Phong's).", "",
+             "| vertex normals | mean / PN | p99 / PN | kink / Phong | mean <= 0.90 | mean <= 1.00 | p99 <= PN | kink <= 0.20 |",
+             "|---|---|---|---|---|---|---|---|"]
+    for regime, label in (("angle", "computed (angle)"), ("baked", "baked")):
+        x = []
+        for m in meshes:
+            p, n, c = (real_pick(rows, m, regime, k) for k in ("phong", "pn", "cubic"))
+            if p and n and c:
+                x.append((c["mean_deg"] / n["mean_deg"], c["p99_deg"] / n["p99_deg"], c["kink"] / p["kink"]))
+        if not x:
+            continue
+        count = lambda test: f"{sum(1 for v in x if test(v))}/{len(x)}"  # noqa: E731
+        lines.append(f"| {label} | {span([v[0] for v in x])} | {span([v[1] for v in x])} | {span([v[2] for v in x])} | "
+                     f"{count(lambda v: v[0] <= 0.90)} | {count(lambda v: v[0] <= 1.0)} | {count(lambda v: v[1] <= 1.0)} | "
+                     f"{count(lambda v: v[2] <= 0.20)} |")
+    return lines
 
 
 def span(values):
@@ -529,6 +553,7 @@ def real_section(rows, run_text):
             lines.append(f"| {label}, this run | " + " | ".join(span([x[i] for x in ratios]) for i in range(6)) + " |")
         old = DC705F9[regime]
         lines.append(f"| {label}, dc705f9 | " + " | ".join(f"{a:.2f}-{b:.2f}" for a, b in old) + " | - | - |")
+    lines += cubic_targets(rows, meshes)
     lines += [
         "",
         "### Ratios per mesh",
