@@ -101,10 +101,10 @@ check_test_count "$build"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
 "$build/tools/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
-test "$(wc -l < "$build/report-smoke.csv")" -gt 300
-# The real assets: one mesh, few hits (header and 13 rows: Flat, then 4 regimes x 3 methods).
+test "$(wc -l < "$build/report-smoke.csv")" -gt 300 || { echo "check.sh: bsn-report --quick wrote too few rows" >&2; exit 1; }
+# The real assets: one mesh, few hits (header and 17 rows: Flat, then 4 regimes x 4 methods).
 "$build/tools/bsn-realasset" --data "$root/data" --only spot_500 --hits 2000 --rounds 0 --out "$build/realasset-smoke.csv" 2>/dev/null
-test "$(wc -l < "$build/realasset-smoke.csv")" -eq 14
+test "$(wc -l < "$build/realasset-smoke.csv")" -eq 18 || { echo "check.sh: bsn-realasset did not write 17 rows" >&2; exit 1; }
 
 stage "2. no optional package: the library alone builds, installs and is consumed"
 minimal=$build-minimal
