@@ -41,9 +41,7 @@ Checked checkCubic(const Mesh& mesh, const MeshView& view, float crease = 180.0f
             c.atCorner = std::max(c.atCorner, degreesBetween(field.evaluateNormal(f, test::cornerBarycentric(k)),
                                                              field.vertexNormal(f, k)));
     for (const suite::EdgeSides& e : suite::sharedEdges(mesh)) {
-        if (!e.consistent() || field.vertexNormal(e.face[0], e.from[0]) != field.vertexNormal(e.face[1], e.from[1]) ||
-            field.vertexNormal(e.face[0], e.to[0]) != field.vertexNormal(e.face[1], e.to[1]))
-            continue;
+        if (!suite::joins(field, e)) continue;
         ++c.joinedEdges;
         const glm::dvec3 n0 = test::faceNormal(mesh, e.face[0]), n1 = test::faceNormal(mesh, e.face[1]);
         for (float t = 0.0f; t <= 1.0f; t += 0.125f) {

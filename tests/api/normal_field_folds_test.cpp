@@ -24,11 +24,6 @@ namespace {
 
 constexpr Method kSmoothMethods[] = {Method::Phong, Method::PN, Method::BSpline, Method::Cubic};
 
-bool joined(const NormalField& field, const suite::EdgeSides& e) {
-    return e.consistent() && field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
-           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
-}
-
 struct Checked {
     double atCorner = 0.0;  // degrees between evaluateNormal at a corner and vertexNormal there
     double lowest = 1.0;    // lowest component of a vertex normal along its face's normal
@@ -46,7 +41,7 @@ Checked check(const NormalField& field, const Mesh& mesh) {
         }
     for (const auto& e : suite::sharedEdges(mesh)) {
         c.consistentEdges += e.consistent();
-        if (!joined(field, e)) continue;
+        if (!suite::joins(field, e)) continue;
         ++c.joinedEdges;
         for (int i = 0; i <= 16; ++i) {
             const float t = float(i) / 16.0f;

@@ -167,14 +167,6 @@ TEST_CASE("Real meshes: nefertiti (CRLF, open base, vn) builds with every method
 
 namespace {
 
-// Whether the field joins the two faces of an edge: both give the same vertex normal at both
-// ends. Where a vertex normal would point below a face, the build gives that face's corner its own
-// normal (docs/method.md, section 2, "Folds"), and the edges there are not joined.
-bool joined(const NormalField& field, const suite::EdgeSides& e) {
-    return e.consistent() && field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
-           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
-}
-
 // Where a blend would point below its face, the field lifts it into the face plane (docs/method.md,
 // section 7, "The hemisphere"): the result is then almost perpendicular to the face normal.
 bool lifted(const glm::vec3& n, const glm::dvec3& ng) { return glm::dot(glm::dvec3(n), ng) < 1e-3; }
@@ -214,7 +206,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals at every co
                 std::size_t joinedEdges = 0, consistent = 0;
                 for (const auto& e : edges) {
                     consistent += e.consistent();
-                    if (!joined(field, e)) continue;
+                    if (!suite::joins(field, e)) continue;
                     ++joinedEdges;
                     bool anyLifted = false;
                     const glm::dvec3 n0 = test::faceNormal(mesh, e.face[0]), n1 = test::faceNormal(mesh, e.face[1]);

@@ -135,13 +135,11 @@ int main(int argc, char** argv) {
                       "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual,c0_raw_deg\n");
     try {
         for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
-            bool any = only.empty() || only == family.name;
-            for (int size : family.sizes) any = any || only == family.name + "_" + std::to_string(size);
-            if (!any) continue;
+            if (!family.selected(only)) continue;
             const suite::DenseReference dense(data / "meshes" / (family.name + ".obj"), family.creaseDegrees);
             for (int size : family.sizes) {
-                const std::string name = family.name + "_" + std::to_string(size);
-                if (!only.empty() && only != family.name && only != name) continue;
+                if (!family.selected(only, size)) continue;
+                const std::string name = family.meshName(size);
                 const auto t0 = std::chrono::steady_clock::now();
                 const suite::CoarseAsset asset = suite::loadCoarseAsset(data / "realasset", family.name, size);
                 const suite::RealSample sample = suite::sampleRealAsset(asset.computed, dense, hitCount, seed);
@@ -152,9 +150,7 @@ int main(int argc, char** argv) {
                     const NormalField libPN = NormalField::build(view, base);
                     std::vector<suite::EdgeSides> joined;
                     for (const suite::EdgeSides& e : suite::sharedEdges(m))
-                        if (e.consistent() && libPN.vertexNormal(e.face[0], e.from[0]) == libPN.vertexNormal(e.face[1], e.from[1]) &&
-                            libPN.vertexNormal(e.face[0], e.to[0]) == libPN.vertexNormal(e.face[1], e.to[1]))
-                            joined.push_back(e);
+                        if (suite::joins(libPN, e)) joined.push_back(e);
                     auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual,
                                    const prototypes::PrototypeField* proto = nullptr) {
                         const Figures r = measure(m, evaluate, sample, family.creaseDegrees, libPN, joined);

@@ -67,14 +67,12 @@ int main(int argc, char** argv) {
                       "max_deg,kink,truth_kink,c0_joined_deg,unjoined_share,worst_faces,ns_per_hit,frame_residual\n");
     try {
         for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
-            bool any = only.empty() || only == family.name;
-            for (int size : family.sizes) any = any || only == family.name + "_" + std::to_string(size);
-            if (!any) continue;
+            if (!family.selected(only)) continue;
             const auto t0 = std::chrono::steady_clock::now();
             const suite::DenseReference dense(data / "meshes" / (family.name + ".obj"), family.creaseDegrees);
             for (int size : family.sizes) {
-                const std::string mesh = family.name + "_" + std::to_string(size);
-                if (!only.empty() && only != family.name && only != mesh) continue;
+                if (!family.selected(only, size)) continue;
+                const std::string mesh = family.meshName(size);
                 const suite::CoarseAsset asset = suite::loadCoarseAsset(data / "realasset", family.name, size);
                 const double residual = suite::frameResidual(asset.computed, dense);
                 const suite::RealSample sample = suite::sampleRealAsset(asset.computed, dense, hitCount, seed);

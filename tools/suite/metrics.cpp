@@ -168,6 +168,11 @@ std::vector<EdgeSides> sharedEdges(const Mesh& mesh) {
     return edges;
 }
 
+bool joins(const NormalField& field, const EdgeSides& e) {
+    return e.consistent() && field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
+           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
+}
+
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees) {
     std::vector<bool> included(mesh.triangles.size(), faces.empty());
     for (std::uint32_t f : faces) included[f] = true;

@@ -68,6 +68,11 @@ struct EdgeSides {
 /// Every edge with exactly two faces, in the order of its vertex pair.
 std::vector<EdgeSides> sharedEdges(const Mesh& mesh);
 
+/// Whether `field` joins the two faces of edge `e`: they run it in opposite directions and give the
+/// same vertex normal (bit for bit) at both ends. Creases, and corners the fold rule detaches
+/// (docs/method.md, section 2, "Folds"), leave edges unjoined; continuity is promised on the rest.
+bool joins(const NormalField& field, const EdgeSides& e);
+
 /// The mesh's smooth edges as the metrics see them: shared edges with consistent winding, both
 /// faces in `faces` (all when empty), dihedral angle at most `creaseDegrees`.
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees);

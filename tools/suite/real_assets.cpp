@@ -183,9 +183,7 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     for (const EdgeSides& e : sharedEdges(mesh)) {
         if (!e.consistent()) continue;
         ++manifold;
-        if (field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
-            field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]))
-            joined.push_back(e);
+        if (joins(field, e)) joined.push_back(e);
     }
     r.c0Joined = continuityJump(mesh, joined, evaluate);
     r.unjoinedShare = manifold == 0 ? 0.0 : double(manifold - joined.size()) / double(manifold);

@@ -117,6 +117,19 @@ struct RealAssetFamily {
     std::string name;  ///< "armadillo": data/meshes/armadillo.obj, data/realasset/armadillo_F[_baked].obj
     std::vector<int> sizes;
     float creaseDegrees;
+
+    /// The coarse mesh's name, "armadillo_500": its files are NAME.obj and NAME_baked.obj.
+    std::string meshName(int size) const { return name + "_" + std::to_string(size); }
+    /// Whether a command line's `--only` (empty: everything; a family, "spot"; or a mesh,
+    /// "spot_500") asks for this family's mesh of `size`, or, without a size, for any of them.
+    bool selected(const std::string& only, int size) const {
+        return only.empty() || only == name || only == meshName(size);
+    }
+    bool selected(const std::string& only) const {
+        for (int size : sizes)
+            if (selected(only, size)) return true;
+        return false;
+    }
 };
 std::vector<RealAssetFamily> realAssetFamilies();
 

@@ -34,14 +34,6 @@ glm::vec2 onEdge(const suite::EdgeSides& e, int s, float t) {
     return {w[1], w[2]};
 }
 
-/// Whether the field joins the two faces of edge e: both give the same vertex normal at both ends.
-/// Where a vertex normal would point below a face the build gives that face's corner its own
-/// normal (docs/method.md, section 2, "Folds"), and the edges there are not joined.
-bool joined(const NormalField& field, const suite::EdgeSides& e) {
-    return field.vertexNormal(e.face[0], e.from[0]) == field.vertexNormal(e.face[1], e.from[1]) &&
-           field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
-}
-
 struct Continuity {
     double worst = 0.0;          // degrees, over the edges checked
     std::size_t checked = 0;     // edges compared
@@ -53,7 +45,7 @@ struct Continuity {
 Continuity continuity(const NormalField& field, const Mesh& mesh, const std::vector<suite::EdgeSides>& edges) {
     Continuity c;
     for (const suite::EdgeSides& e : edges) {
-        if (!joined(field, e)) {
+        if (!suite::joins(field, e)) {
             ++c.excluded;
             continue;
         }

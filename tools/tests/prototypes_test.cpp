@@ -45,9 +45,7 @@ TEST_CASE("Prototypes on spot_500: corners, C0 on joined edges, PN equals the li
         const NormalField libPN = NormalField::build(c.view, {Method::PN, VertexWeighting::Angle, 180.0f});
         std::vector<suite::EdgeSides> joined;
         for (const suite::EdgeSides& e : suite::sharedEdges(mesh))
-            if (e.consistent() && libPN.vertexNormal(e.face[0], e.from[0]) == libPN.vertexNormal(e.face[1], e.from[1]) &&
-                libPN.vertexNormal(e.face[0], e.to[0]) == libPN.vertexNormal(e.face[1], e.to[1]))
-                joined.push_back(e);
+            if (suite::joins(libPN, e)) joined.push_back(e);
         REQUIRE(joined.size() > 600);
 
         for (const prototypes::Variant& v : prototypes::standardVariants()) {
