@@ -55,15 +55,11 @@ void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcep
 
 using namespace bsnormal;
 
-namespace {
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
-}  // namespace
-
 TEST_CASE("Evaluation allocates nothing: evaluateNormal, evaluateNormals, vertexNormal, shadowRayOrigin",
           "[ownership]") {
     const suite::Surface torus = suite::torus(24, 8);
     const std::vector<glm::vec2> points = test::closedTriangleGrid(4);
-    for (Method method : kMethods) {
+    for (Method method : test::kMethods) {
         INFO(toString(method));
         const std::size_t beforeBuild = tAllocations;
         const auto field = NormalField::build(torus.mesh.viewWithoutNormals(), {method});

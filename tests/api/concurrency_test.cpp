@@ -24,7 +24,7 @@ bool sameBits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &
 
 TEST_CASE("Concurrency: evaluateNormal and evaluateNormals on one field from 4 threads", "[concurrency]") {
     const suite::Surface surface = suite::irregularTorus(48, 12, 5);
-    for (const Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic}) {
+    for (const Method method : test::kMethods) {
         const auto field = NormalField::build(surface.mesh.viewWithoutNormals(), {method});
         const std::vector<Hit> hits = suite::uniformFaceHits(field.faceCount(), 20000, 11);
         std::vector<glm::vec3> expected(hits.size());

@@ -20,11 +20,9 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
-
 // Every method, every face, a grid over the closed triangle: finite and unit.
 bool allFiniteUnit(const MeshView& view, float crease = 180.0f) {
-    for (Method method : kMethods) {
+    for (Method method : test::kMethods) {
         const auto field = NormalField::build(view, {method, VertexWeighting::Angle, crease});
         for (std::uint32_t f = 0; f < field.faceCount(); ++f)
             for (const glm::vec2 at : test::closedTriangleGrid(6))
@@ -91,7 +89,7 @@ TEST_CASE("Hard cases: slivers keep their own geometric normal, far from the ori
             const glm::dvec3 sliver = test::faceNormal(mesh, 0);
             REQUIRE(glm::length(sliver) > 0.5);  // not degenerate by the library's 1e-12 rule
             CHECK(allFiniteUnit(mesh.view()));
-            for (Method method : kMethods) {
+            for (Method method : test::kMethods) {
                 INFO(toString(method));
                 const auto field = NormalField::build(mesh.viewWithoutNormals(), {method});
                 double worstFlat = 0.0, lowest = 1.0;
@@ -113,7 +111,7 @@ TEST_CASE("Hard cases: a fin whose face normals cancel falls back to its face no
     mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, 1, 0}};
     mesh.triangles = {{0, 1, 2}, {1, 0, 3}};
     CHECK(allFiniteUnit(mesh.view()));
-    for (Method method : kMethods) {
+    for (Method method : test::kMethods) {
         const auto field = NormalField::build(mesh.view(), {method});
         for (const glm::vec2 at : test::closedTriangleGrid(6)) {
             CHECK(degreesBetween(field.evaluateNormal(0, at), {0, 0, 1}) < 1e-4);
@@ -131,7 +129,7 @@ TEST_CASE("Hard cases: nothing is smoothed across a non-manifold edge: every pag
     mesh.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5f}, {-0.5f, 0.8f, 0.5f}, {-0.5f, -0.8f, 0.5f}};
     mesh.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
     CHECK(allFiniteUnit(mesh.view()));
-    for (Method method : kMethods)
+    for (Method method : test::kMethods)
         for (VertexWeighting weighting : {VertexWeighting::Uniform, VertexWeighting::Area, VertexWeighting::Angle}) {
             INFO(toString(method) << ", " << toString(weighting));
             const auto field = NormalField::build(mesh.view(), {method, weighting});
@@ -147,7 +145,7 @@ TEST_CASE("Hard cases: a flipped face stays on its own counter-clockwise side", 
     suite::Surface sphere = suite::uvSphere(16, 8);
     const std::uint32_t flipped = 40;
     std::swap(sphere.mesh.triangles[flipped][1], sphere.mesh.triangles[flipped][2]);
-    for (Method method : kMethods)
+    for (Method method : test::kMethods)
         for (bool supplied : {false, true}) {
             INFO("method " << int(method) << (supplied ? ", supplied normals" : ", computed normals"));
             const auto field = NormalField::build(supplied ? sphere.mesh.view() : sphere.mesh.viewWithoutNormals(),
@@ -175,7 +173,7 @@ TEST_CASE("Hard cases: an offset of 1e5 and a scale of 1e-5 change nothing but r
         if (offset)
             for (auto& p : reference.positions) p -= glm::vec3(1e5f);
         INFO((offset ? "offset 1e5 (torus scaled to R = 100)" : "scaled by 1e-5"));
-        for (Method method : kMethods) {
+        for (Method method : test::kMethods) {
             INFO(toString(method));
             const auto a = NormalField::build(moved.viewWithoutNormals(), {method});
             const auto b = NormalField::build(reference.viewWithoutNormals(), {method});
@@ -211,7 +209,7 @@ TEST_CASE("Hard cases: 1e5 seeded random hits per mesh are finite and unit", "[h
                                             suite::ellipsoid(32, 16), suite::cylinder(24, 8)};
     std::uint64_t seed = 20261213;
     for (const auto& surface : surfaces)
-        for (Method method : kMethods) {
+        for (Method method : test::kMethods) {
             INFO(surface.name << ", method " << int(method));
             const auto field = NormalField::build(surface.mesh.viewWithoutNormals(), {method, {}, surface.creaseAngleDegrees});
             std::size_t bad = 0;
@@ -223,7 +221,7 @@ TEST_CASE("Hard cases: 1e5 seeded random hits per mesh are finite and unit", "[h
 
 TEST_CASE("shadowRayOrigin: lifts the hit onto the smooth surface, never below the face", "[shadow terminator]") {
     const suite::Surface sphere = suite::uvSphere(16, 8);
-    for (Method method : kMethods) {
+    for (Method method : test::kMethods) {
         INFO("method " << int(method));
         const auto field = NormalField::build(sphere.mesh.view(), {method});
         double closer = 0.0, total = 0.0;

@@ -18,7 +18,7 @@ using bsnormal::test::degreesBetween;
 TEST_CASE("Invariance: rotating the mesh rotates the normals", "[invariance]") {
     const glm::dquat rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
     for (const auto& surface : {suite::torus(48, 12), suite::icosphere(1), suite::ellipsoid(32, 16)})
-        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic}) {
+        for (Method method : test::kMethods) {
             INFO(surface.name << ", method " << int(method));
             Mesh rotated = surface.mesh;
             for (auto& p : rotated.positions) p = glm::vec3(rotation * glm::dvec3(p));
@@ -37,7 +37,7 @@ TEST_CASE("Invariance: rotating the mesh rotates the normals", "[invariance]") {
 
 TEST_CASE("Invariance: a cyclic permutation of a face's vertices changes nothing", "[invariance]") {
     for (const auto& surface : {suite::torus(48, 12), suite::icosphere(1), suite::cube(2)})
-        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic}) {
+        for (Method method : test::kMethods) {
             INFO(surface.name << ", method " << int(method));
             Mesh permuted = surface.mesh;
             for (std::size_t f = 0; f < permuted.triangles.size(); ++f) {
@@ -63,7 +63,7 @@ TEST_CASE("Invariance: a cyclic permutation of a face's vertices changes nothing
 
 TEST_CASE("Invariance: renumbering the vertices and reordering the faces changes nothing", "[invariance]") {
     for (const auto& surface : {suite::torus(48, 12), suite::irregularTorus(24, 8, 3), suite::cube(2)})
-        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic}) {
+        for (Method method : test::kMethods) {
             INFO(surface.name << ", " << toString(method));
             const Mesh& mesh = surface.mesh;
             // Vertex v becomes newIndex[v] (a fixed stride through all of them); face f becomes

@@ -15,8 +15,6 @@ using namespace bsnormal;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
-
 // Every face at every point of a grid, in order: what a field answers.
 std::vector<glm::vec3> allNormals(const NormalField& field) {
     std::vector<glm::vec3> normals;
@@ -29,7 +27,7 @@ std::vector<glm::vec3> allNormals(const NormalField& field) {
 
 TEST_CASE("A copy answers like its original and lives on without it", "[ownership]") {
     const suite::Surface torus = suite::torus(24, 8);
-    for (Method method : kMethods) {
+    for (Method method : test::kMethods) {
         INFO(toString(method));
         auto original = std::make_unique<NormalField>(NormalField::build(torus.mesh.viewWithoutNormals(), {method}));
         const std::vector<glm::vec3> expected = allNormals(*original);
@@ -76,7 +74,7 @@ TEST_CASE("A move takes the field and leaves its source empty", "[ownership]") {
 
 TEST_CASE("build keeps none of the caller's arrays: overwritten and freed, the field answers the same",
           "[ownership]") {
-    for (Method method : kMethods)
+    for (Method method : test::kMethods)
         for (bool supplied : {false, true}) {
             INFO(toString(method) << (supplied ? ", supplied normals" : ", computed normals"));
             auto mesh = std::make_unique<Mesh>(suite::torus(24, 8).mesh);

@@ -134,7 +134,7 @@ TEST_CASE("Every method: finite unit normals on the counter-clockwise side, in t
                               glm::vec2(-e, -e), glm::vec2(1.0f + e, -e), glm::vec2(-e, 1.0f + e)})
         points.push_back(outside);
     for (const auto& surface : propertySurfaces())
-        for (auto method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic})
+        for (auto method : test::kMethods)
             for (bool supplied : {true, false}) {
                 INFO(surface.name << ", method " << int(method) << (supplied ? ", supplied" : ", computed"));
                 const auto field = NormalField::build(supplied ? surface.mesh.view() : surface.mesh.viewWithoutNormals(),
@@ -180,7 +180,7 @@ TEST_CASE("evaluateNormals: equals evaluateNormal bit for bit in any order, and 
     std::swap(sphere.mesh.triangles[40][1], sphere.mesh.triangles[40][2]);  // a clamped face
     std::uint64_t seed = 11;
     for (const Mesh& mesh : {sphere.mesh, suite::torus(48, 12).mesh})
-        for (Method method : {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic})
+        for (Method method : test::kMethods)
             for (bool supplied : {true, false}) {
                 INFO("method " << int(method) << (supplied ? ", supplied" : ""));
                 const auto field = NormalField::build(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});

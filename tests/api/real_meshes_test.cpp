@@ -20,8 +20,6 @@ using bsnormal::test::degreesBetween;
 
 namespace {
 
-constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
-
 struct Counts {
     std::size_t vertices, triangles;
 };
@@ -52,7 +50,7 @@ void checkEveryMethod(const Mesh& mesh) {
     std::vector<MeshView> views = {mesh.viewWithoutNormals()};
     if (!mesh.normals.empty()) views.push_back(mesh.view());
     for (const MeshView& view : views)
-        for (const Method method : kMethods)
+        for (const Method method : test::kMethods)
             for (const float crease : {180.0f, 45.0f}) {
                 const auto field = NormalField::build(view, {method, VertexWeighting::Angle, crease});
                 REQUIRE(field.faceCount() == mesh.triangles.size());

@@ -17,6 +17,9 @@
 
 namespace bsnormal::test {
 
+/// Every method, in enumeration order: the tests that hold for all of them loop over this.
+inline constexpr Method kMethods[] = {Method::Flat, Method::Phong, Method::BSpline, Method::PN, Method::Cubic};
+
 /// Angle between two directions in degrees, computed in double with atan2 (accurate near 0).
 inline double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
