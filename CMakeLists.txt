@@ -25,6 +25,7 @@ option(BSNORMAL_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 option(BSNORMAL_BUILD_FUZZERS "Build the libFuzzer targets (clang; an instrumented copy of the library)" OFF)
 option(BSNORMAL_WARNINGS_AS_ERRORS "Compile the library with warnings as errors" OFF)
 set(BSNORMAL_FUZZ_SECONDS 30 CACHE STRING "How long each fuzzer's ctest run lasts")
+set(BSNORMAL_FUZZ_SEED 1 CACHE STRING "libFuzzer seed of the fuzzers' ctest runs (fixed, so that a run can be repeated)")
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
