@@ -40,7 +40,7 @@ constexpr Kernel bsplineKernel = &recordKernel<BSplineFace, evaluateBSpline>;
 constexpr Kernel phongKernelScalar = &recordKernel<PhongFace, evaluatePhongScalar>;
 constexpr Kernel pnKernelScalar = &recordKernel<PNFace, evaluatePNScalar>;
 constexpr Kernel bsplineKernelScalar = &recordKernel<BSplineFace, evaluateBSplineScalar>;
-// Cubic: one scalar kernel, which every instruction set uses.
+// Cubic: the scalar kernel serves SSE2 too (the AVX2 one is below).
 constexpr Kernel cubicKernel = &recordKernel<CubicFace, evaluateCubicScalar>;
 // How far ahead evaluateMany prefetches Cubic's records (both of their cache lines).
 constexpr std::size_t kCubicPrefetchDistance = 8;
@@ -151,6 +151,75 @@ BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorag
                                           glm::vec2 uv) noexcept {
     assert(face < s->faceCount);
     return phongAvx2(static_cast<const PhongFace*>(records)[face], s->vertexNormals.data(), *s, face, uv);
+}
+
+// Cubic with AVX2 + FMA: cubicBlendScalar's arithmetic with the three corners, edges and
+// correction terms in the lanes of one register each, so that the weights take a few vector
+// operations instead of scalar loops, and the 45 stored integers are widened four at a time.
+BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                          glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    const CubicFace& r = static_cast<const CubicFace*>(records)[face];
+    // x = (a, b, c, 0); edge k runs from corner k to `next` (k + 1), `previous` is corner k + 2.
+    const __m128 x = cornerWeightsAvx2(uv);
+    const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
+    const float abc = uv.x * uv.y * (1.0f - uv.x - uv.y);
+    const float step = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
+                       float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
+    const __m128 atCorner = _mm_set1_ps(abc * (8.0f - 18.0f * step)), atEdge = _mm_set1_ps(abc * (9.0f * step - 3.0f));
+    const __m128 three = _mm_set1_ps(3.0f);
+    const __m128 xx = _mm_mul_ps(x, x);
+    // Per edge k: the weights of its control next to corner k (near) and next to corner k + 1 (far).
+    const __m128 near = _mm_fmadd_ps(_mm_mul_ps(three, xx), next, atEdge);
+    const __m128 far = _mm_fmadd_ps(_mm_mul_ps(three, x), _mm_mul_ps(next, next), atEdge);
+    // Each corner's normal carries its own cubic term, the centre's share and both edge controls
+    // beside it (each is the corner's normal plus an offset): near of its edge, far of the one before.
+    const __m128 farBefore = _mm_permute_ps(far, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m128 corner = _mm_add_ps(_mm_fmadd_ps(xx, x, atCorner), _mm_add_ps(near, farBefore));
+    __m128 n0, n1, n2;
+    loadRecordNormals(r.normal, n0, n1, n2);
+    __m128 normals = _mm_mul_ps(broadcastAvx2<0>(corner), n0);
+    normals = _mm_fmadd_ps(broadcastAvx2<1>(corner), n1, normals);
+    normals = _mm_fmadd_ps(broadcastAvx2<2>(corner), n2, normals);
+    __m128 offsets = _mm_mul_ps(broadcastAvx2<0>(near), int16x3Avx2(r.edge[0][0]));
+    __m128 offsetsFar = _mm_mul_ps(broadcastAvx2<0>(far), int16x3Avx2(r.edge[0][1]));
+    offsets = _mm_fmadd_ps(broadcastAvx2<1>(near), int16x3Avx2(r.edge[1][0]), offsets);
+    offsetsFar = _mm_fmadd_ps(broadcastAvx2<1>(far), int16x3Avx2(r.edge[1][1]), offsetsFar);
+    offsets = _mm_fmadd_ps(broadcastAvx2<2>(near), int16x3Avx2(r.edge[2][0]), offsets);
+    offsetsFar = _mm_fmadd_ps(broadcastAvx2<2>(far), int16x3Avx2(r.edge[2][1]), offsetsFar);
+    __m128 n = _mm_fmadd_ps(_mm_set1_ps(s->edgeScale), _mm_add_ps(offsets, offsetsFar), normals);
+    if (r.corrected()) {
+        // E = sum_k omega_k lambda_k V_k(t_k) as in cubicBlendScalar: omega_k = a_k^2 / sum a_j^2
+        // with a_k = x_k x_{k+1}, lambda_k = x_{k+2}, t_k = x_{k+1} / (x_k + x_{k+1}).
+        const __m128 products = _mm_mul_ps(x, next);
+        const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
+        const float sum = a2[0] + a2[1] + a2[2];
+        if (sum > 0.0f) {
+            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), _mm_set1_ps(1.0f / sum));
+            const __m128 along = _mm_add_ps(x, next);
+            // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
+            const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), _mm_div_ps(next, along),
+                                           _mm_cmpgt_ps(along, _mm_setzero_ps()));
+            const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
+            const __m128 rest = _mm_sub_ps(one, t);
+            // The quadratic Lagrange weights at t = 0, 1/2, 1, times omega lambda.
+            const __m128 l0 = _mm_mul_ps(weight, _mm_mul_ps(rest, _mm_fnmadd_ps(two, t, one)));
+            const __m128 l1 = _mm_mul_ps(weight, _mm_mul_ps(_mm_set1_ps(4.0f), _mm_mul_ps(t, rest)));
+            const __m128 l2 = _mm_mul_ps(weight, _mm_mul_ps(t, _mm_fmsub_ps(two, t, one)));
+            __m128 e0 = _mm_mul_ps(broadcastAvx2<0>(l0), int16x3Avx2(r.correction[0][0]));
+            __m128 e1 = _mm_mul_ps(broadcastAvx2<0>(l1), int16x3Avx2(r.correction[0][1]));
+            __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
+            e0 = _mm_fmadd_ps(broadcastAvx2<1>(l0), int16x3Avx2(r.correction[1][0]), e0);
+            e1 = _mm_fmadd_ps(broadcastAvx2<1>(l1), int16x3Avx2(r.correction[1][1]), e1);
+            e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
+            e0 = _mm_fmadd_ps(broadcastAvx2<2>(l0), int16x3Avx2(r.correction[2][0]), e0);
+            e1 = _mm_fmadd_ps(broadcastAvx2<2>(l1), int16x3Avx2(r.correction[2][1]), e1);
+            e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
+            n = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), _mm_add_ps(e0, _mm_add_ps(e1, e2)), n);
+        }
+    }
+    return finishAvx2(n, r.clamped(), *s, face);
 }
 
 // How far ahead evaluateMany prefetches the records of scattered hits.
@@ -275,10 +344,12 @@ Kernel selectKernel(const FieldStorage* storage, InstructionSet isa) noexcept {
     if (!storage) return &emptyKernel;
     const Method method = storage->method;
     if (method == Method::Flat) return &flatKernel;
-    if (method == Method::Cubic) return cubicKernel;
 #if BSNORMAL_AVX2
+    if (method == Method::Cubic) return isa == InstructionSet::Avx2 ? &cubicKernelAvx2 : cubicKernel;
     if (isa == InstructionSet::Avx2)
         return method == Method::Phong ? &phongKernelAvx2 : method == Method::PN ? &pnKernelAvx2 : &bsplineKernelAvx2;
+#else
+    if (method == Method::Cubic) return cubicKernel;
 #endif
     if (isa == InstructionSet::Scalar)
         return method == Method::Phong ? phongKernelScalar : method == Method::PN ? pnKernelScalar : bsplineKernelScalar;
@@ -298,9 +369,9 @@ void evaluateMany(const FieldStorage& s, std::span<const Hit> hits, std::span<gl
     }
 #endif
     if (s.method == Method::Cubic) {
-        // One scalar kernel for every instruction set; its two-line records are prefetched ahead
-        // for scattered hits (the kernel is long enough that the processor cannot run far enough
-        // ahead to overlap the misses by itself).
+        // The two-line records are prefetched ahead for scattered hits (the kernel is long enough
+        // that the processor cannot run far enough ahead to overlap the misses by itself).
+        const Kernel kernel = selectKernel(&s, isa);
         const CubicFace* records = s.cubic.data();
         for (std::size_t i = 0; i < hits.size(); ++i) {
 #if defined(__GNUC__) || defined(__clang__)
@@ -310,7 +381,7 @@ void evaluateMany(const FieldStorage& s, std::span<const Hit> hits, std::span<gl
                 __builtin_prefetch(ahead + 64);
             }
 #endif
-            normals[i] = cubicKernel(records, &s, hits[i].face, hits[i].barycentric);
+            normals[i] = kernel(records, &s, hits[i].face, hits[i].barycentric);
         }
         return;
     }

@@ -29,8 +29,7 @@ const char* toString(InstructionSet isa) noexcept;
 Kernel selectKernel(const FieldStorage* storage, InstructionSet isa = bestInstructionSet()) noexcept;
 
 /// normals[i] = the kernel's normal for hits[i], bit for bit, with prefetching for scattered
-/// hits and, for BSpline with AVX2, two hits per instruction. Cubic: its one scalar kernel, with
-/// prefetching, for every instruction set.
+/// hits and, for BSpline with AVX2, two hits per instruction.
 void evaluateMany(const FieldStorage& storage, std::span<const Hit> hits, std::span<glm::vec3> normals,
                   InstructionSet isa = bestInstructionSet()) noexcept;
 
