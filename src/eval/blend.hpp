@@ -241,7 +241,7 @@ inline glm::vec3 evaluateCubicScalar(const CubicFace& r, const FieldStorage& s, 
 }
 
 // With SSE2 (every x86-64), the same with the vector blends; elsewhere the scalar ones. Cubic has
-// the scalar form only, for every instruction set.
+// no SSE2 form: its scalar one serves there, and kernels.cpp adds an AVX2 one.
 inline glm::vec3 evaluatePhong(const PhongFace& r, const FieldStorage& s, std::uint32_t face, const Weights& w) {
 #if BSNORMAL_SSE2
     return finish(phongBlendSse2(r, s.vertexNormals.data(), w), r.clamped(), s, face);

@@ -165,8 +165,10 @@ BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorag
     const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
     const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
     const float abc = uv.x * uv.y * (1.0f - uv.x - uv.y);
-    const float step = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
-                       float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
+    // The centre step, from kCubicCentreStep at centre 0 to kCubicAdaptiveStep at 255, by a
+    // multiply-add instead of cubicBlendScalar's division (a long latency at the head of the kernel).
+    constexpr float kStepPerUnit = float((kCubicAdaptiveStep - kCubicCentreStep) / kUint8Max);
+    const float step = float(kCubicCentreStep) + float(r.centre) * kStepPerUnit;
     const __m128 atCorner = _mm_set1_ps(abc * (8.0f - 18.0f * step)), atEdge = _mm_set1_ps(abc * (9.0f * step - 3.0f));
     const __m128 three = _mm_set1_ps(3.0f);
     const __m128 xx = _mm_mul_ps(x, x);
@@ -196,11 +198,13 @@ BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorag
         const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
         const float sum = a2[0] + a2[1] + a2[2];
         if (sum > 0.0f) {
-            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), _mm_set1_ps(1.0f / sum));
+            // One division for t_k = x_{k+1} / (x_k + x_{k+1}) (lanes 0-2) and 1 / sum (lane 3).
             const __m128 along = _mm_add_ps(x, next);
+            const __m128 quotients = _mm_div_ps(_mm_blend_ps(next, _mm_set1_ps(1.0f), 0x8),
+                                                _mm_blend_ps(along, _mm_set1_ps(sum), 0x8));
+            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<3>(quotients));
             // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
-            const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), _mm_div_ps(next, along),
-                                           _mm_cmpgt_ps(along, _mm_setzero_ps()));
+            const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
             const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
             const __m128 rest = _mm_sub_ps(one, t);
             // The quadratic Lagrange weights at t = 0, 1/2, 1, times omega lambda.
