@@ -459,8 +459,8 @@ def load_real(path):
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
             for k in ("crease_deg", "mean_deg", "p95_deg", "p99_deg", "max_deg", "kink", "truth_kink", "c0_joined_deg",
-                      "unjoined_share", "ns_per_hit", "frame_residual"):
-                r[k] = float(r[k])
+                      "unjoined_share", "ns_per_hit", "frame_residual", "bytes_per_face"):
+                r[k] = float(r[k]) if r.get(k) not in (None, "") else float("nan")
             for k in ("faces", "hits", "clean", "far_side", "near_crease"):
                 r[k] = int(r[k])
             rows.append(r)
@@ -504,6 +504,79 @@ def cubic_targets(rows, meshes):
         lines.append(f"| {label} | {span([v[0] for v in x])} | {span([v[1] for v in x])} | {span([v[2] for v in x])} | "
                      f"{count(lambda v: v[0] <= 0.90)} | {count(lambda v: v[0] <= 1.0)} | {count(lambda v: v[1] <= 1.0)} | "
                      f"{count(lambda v: v[2] <= 0.20)} |")
+    return lines
+
+
+FRONT_PLOT = "results/realasset_front.png"  # relative to OUT_DIR
+FRONT_AXES = ("mean_deg", "kink", "ns_per_hit", "bytes_per_face")
+
+
+def real_front(rows, mesh, regime):
+    """The methods on the front for one mesh and regime: those that no other method matches or beats
+    on all of mean error, kink, ns per hit and bytes per face (the issue's definition). Returns
+    ({method: row}, [front methods])."""
+    got = {m: real_pick(rows, mesh, regime, m) for m in REAL_METHODS}
+    got = {m: r for m, r in got.items() if r is not None and not math.isnan(r["bytes_per_face"])}
+    front = [m for m, r in got.items()
+             if not any(o != m and all(q[k] <= r[k] for k in FRONT_AXES) for o, q in got.items())]
+    return got, front
+
+
+def plot_real_front(rows, meshes, path):
+    """Mean error / PN's against kink / Phong's, one point per mesh and method, both regimes."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), squeeze=False)
+    for ax, (regime, label) in zip(axes.flat, (("angle", "computed (angle-weighted) normals"), ("baked", "baked normals"))):
+        for method in REAL_METHODS[1:]:  # not Flat: its kink is 0 by construction (see front_section)
+            xs, ys, ns, bytes_ = [], [], [], []
+            for mesh in meshes:
+                got, _ = real_front(rows, mesh, regime)
+                if method in got and "pn" in got and "phong" in got:
+                    xs.append(got[method]["mean_deg"] / got["pn"]["mean_deg"])
+                    ys.append(got[method]["kink"] / got["phong"]["kink"])
+                    ns.append(got[method]["ns_per_hit"])
+                    bytes_.append(got[method]["bytes_per_face"])
+            if xs:
+                ax.scatter(xs, ys, color=COLORS[method], s=22, zorder=3,
+                           label=f"{LABEL[method]}: {statistics.median(ns):.1f} ns/hit, {statistics.median(bytes_):.0f} B/face")
+        ax.axvline(0.90, color="#444444", lw=0.8, ls="--")
+        ax.axhline(0.20, color="#444444", lw=0.8, ls="--")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("mean error / PN's (same normals)")
+        ax.set_ylabel("kink / Phong's")
+        ax.set_title(label, fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle("Real assets: error against smoothness per mesh; dashed: the targets (0.90 x PN, 0.20 x Phong)")
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.savefig(path, dpi=110)
+
+
+def front_section(rows, meshes):
+    lines = ["", "### The front: error, smoothness, cost and size together", "",
+             f"![error against kink]({FRONT_PLOT})", "",
+             "Each point: one coarse mesh and method (clean hits); the legend gives the medians over the meshes of",
+             "evaluateNormal's ns per hit (measured by bsn-realasset on the mesh, a shared machine) and of the field's",
+             "bytes per face (`memoryBytes()` / faces). Per mesh and regime, a method is on the *front* when no other",
+             "method matches or beats it on all four of mean error, kink, ns per hit and bytes per face. The table",
+             "counts the meshes where each method is on the front. Flat is on it everywhere by that definition and is",
+             "left out of the plot: its normal is constant on a face, so its kink (the jump of the derivative across",
+             "an edge) is zero, while the normal itself jumps at every edge (it is the one method that is not",
+             "continuous).", "",
+             "| vertex normals | " + " | ".join(LABEL[m] for m in REAL_METHODS) + " |",
+             "|---|" + "---|" * len(REAL_METHODS)]
+    for regime, label in (("angle", "computed (angle)"), ("baked", "baked")):
+        counts = {m: 0 for m in REAL_METHODS}
+        total = 0
+        for mesh in meshes:
+            got, front = real_front(rows, mesh, regime)
+            if not got:
+                continue
+            total += 1
+            for m in front:
+                counts[m] += 1
+        if total:
+            lines.append(f"| {label} | " + " | ".join(f"{counts[m]}/{total}" for m in REAL_METHODS) + " |")
     return lines
 
 
@@ -554,6 +627,8 @@ def real_section(rows, run_text):
         old = DC705F9[regime]
         lines.append(f"| {label}, dc705f9 | " + " | ".join(f"{a:.2f}-{b:.2f}" for a, b in old) + " | - | - |")
     lines += cubic_targets(rows, meshes)
+    if not all(math.isnan(r["bytes_per_face"]) for r in rows):
+        lines += front_section(rows, meshes)
     lines += [
         "",
         "### Ratios per mesh",
@@ -614,8 +689,8 @@ def main():
     if len(sys.argv) == 6:
         real_csv = Path(sys.argv[5])
         run_txt = real_csv.with_name(real_csv.stem + "-run.txt")
-        real = real_section(load_real(real_csv), run_txt.read_text().strip() if run_txt.exists() else
-                            "(not recorded)")
+        real_rows = load_real(real_csv)
+        real = real_section(real_rows, run_txt.read_text().strip() if run_txt.exists() else "(not recorded)")
     rows = load_suite(suite_csv)
     medians = load_benchmarks(bench_json)
     machine = machine_txt.read_text().strip()
@@ -625,6 +700,8 @@ def main():
     weighting, weighting_misses = weighting_section(rows)
     misses += weighting_misses
     plot_speed_against_error(rows, out_dir / PLOT)
+    if real and not all(math.isnan(r["bytes_per_face"]) for r in real_rows):
+        plot_real_front(real_rows, list(dict.fromkeys(r["mesh"] for r in real_rows)), out_dir / FRONT_PLOT)
     lines = [
         *header_section(rows, machine),
         *targets,
