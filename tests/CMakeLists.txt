@@ -40,6 +40,8 @@ add_executable(bsnormal_internal_tests
     internal/kernels_test.cpp)
 target_include_directories(bsnormal_internal_tests PRIVATE support ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal_suite bsnormal_objects Catch2::Catch2)
+target_compile_definitions(bsnormal_internal_tests PRIVATE
+    BSNORMAL_TEST_REALASSETS="${PROJECT_SOURCE_DIR}/data/realasset")
 catch_discover_tests(bsnormal_internal_tests TEST_PREFIX "internal." EXTRA_ARGS -w NoTests)
 
 # The CMake package, consumed from the build tree and from an install tree (when this project

@@ -11,6 +11,10 @@
 #include <string>
 
 namespace bsnormal::detail {
+
+// The correction's largest share along the face normal, as a multiple of its largest stored value:
+// 5/4 (the quadratic's overshoot on [0, 1]) times 1/3 (the largest total weight of its edge terms).
+constexpr double kCubicCorrectionReach = 1.25 / 3.0;
 namespace {
 
 // A face is left on the fast path only if its blend provably keeps at least this component
@@ -190,10 +194,11 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
         const glm::dvec3 centre = cubicCentreControl(n, edge, cubicCentreStep(double(r.centre) / double(kUint8Max)));
         lowest = std::min({glm::dot(n[0], ng), glm::dot(n[1], ng), glm::dot(n[2], ng), glm::dot(centre, ng)});
         for (const glm::dvec3& e : edge) lowest = std::min(lowest, glm::dot(e, ng));
-        // The cubic is a convex combination of its controls on the triangle; the correction is a
-        // convex combination of its three edges' terms, each at most w V(t) with w <= 1 and
-        // |V(t)| <= 5/4 of its largest value (the quadratic through V(0), V(1/2), V(1)).
-        if (lowest - 1.25 * largestDrop < kSafeMargin) markClamped(storage, r.flags, f, geometry);
+        // The cubic is a convex combination of its controls on the triangle. The correction is
+        // sum_k omega_k lambda_k V_k(t_k) with |V_k(t)| <= 5/4 of its largest value (the quadratic
+        // through V(0), V(1/2), V(1)) and sum_k omega_k lambda_k <= 1/3 (docs/method.md, section 10,
+        // "Hemisphere"), so it lowers the blend by at most 5/12 of its largest value.
+        if (lowest - kCubicCorrectionReach * largestDrop < kSafeMargin) markClamped(storage, r.flags, f, geometry);
     }
 }
 

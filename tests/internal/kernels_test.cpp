@@ -2,6 +2,7 @@
 // and on faces that take the clamping path.
 
 #include "build/pipeline.hpp"
+#include "eval/blend.hpp"
 #include "eval/kernels.hpp"
 #include "eval/records.hpp"
 #include "surfaces.hpp"
@@ -10,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <cmath>
 #include <random>
@@ -150,4 +152,61 @@ TEST_CASE("Cubic records: both faces of a joined edge store the same edge contro
             CHECK(joined > 100);
             CHECK(different == 0);
         }
+}
+
+// The build flags a face for the clamping path unless a bound shows its blend stays above the face
+// (docs/method.md, section 7, "The hemisphere"; Cubic's bound: section 10). The kernels only
+// normalize the blends of the other faces, so the bound must hold: no unflagged face may have a
+// blend below it. Checked on the real assets, where Cubic's bound is closest to binding (its
+// centroid, where the correction's weights reach their 1/3, and points around it included).
+TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kernels][hemisphere]") {
+    const std::filesystem::path dir = BSNORMAL_TEST_REALASSETS;
+    REQUIRE(std::filesystem::is_directory(dir));
+    std::vector<Mesh> meshes;
+    for (const char* name : {"armadillo_500_baked.obj", "fandisk_500_baked.obj", "spot_500_baked.obj", "teapot_499_baked.obj",
+                             "bunny_500_baked.obj", "armadillo_2000_baked.obj"})
+        meshes.push_back(loadMesh(dir / name));
+    // And supplied normals tipped as far as the fold rule lets them (the first test's sphere).
+    suite::Surface sphere = suite::uvSphere(16, 8);
+    for (std::uint32_t face : {40u, 70u, 100u}) tipNormalsAwayFrom(sphere.mesh, face, 0.002);
+    meshes.push_back(sphere.mesh);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<glm::vec2> points = {{1.0f / 3.0f, 1.0f / 3.0f}, {0.5f, 0.5f}, {0.0f, 0.5f}, {0.5f, 0.0f}};
+    for (int i = 0; i < 60; ++i) {
+        float u = unit(rng), v = unit(rng);
+        if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
+        points.push_back({u, v});
+    }
+    std::size_t checked = 0, flagged = 0;
+    for (const Mesh& mesh : meshes)
+        for (const bool supplied : {true, false})
+            for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
+                const auto s = detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
+                double lowest = 1.0;
+                for (std::uint32_t f = 0; f < s->faceCount; ++f) {
+                    if (std::binary_search(s->clampedFaces.begin(), s->clampedFaces.end(), f)) {
+                        ++flagged;
+                        continue;
+                    }
+                    const glm::dvec3 ng = faceNormalOf(mesh, f);
+                    if (!std::isfinite(ng.x)) continue;  // a degenerate face: flagged or flat
+                    for (const glm::vec2 p : points) {
+                        const detail::Weights w = detail::weightsOf(p.x, p.y);
+                        glm::vec3 blend;
+                        switch (method) {
+                        case Method::Phong: blend = detail::phongBlendScalar(s->phong[f], s->vertexNormals.data(), w); break;
+                        case Method::PN: blend = detail::pnBlendScalar(s->pn[f], w); break;
+                        case Method::BSpline: blend = detail::bsplineBlendScalar(s->bspline[f], s->midScale, s->skewScale, w); break;
+                        default: blend = detail::cubicBlendScalar(s->cubic[f], s->edgeScale, w); break;
+                        }
+                        lowest = std::min(lowest, glm::dot(glm::dvec3(blend), ng));
+                        ++checked;
+                    }
+                }
+                INFO(toString(method) << (supplied ? ", supplied normals" : ", computed normals"));
+                CHECK(lowest > 0.0);
+            }
+    CHECK(checked > 100000);
+    CHECK(flagged > 0);
 }
