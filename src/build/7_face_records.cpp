@@ -7,14 +7,13 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace bsnormal::detail {
 
-// The correction's largest share along the face normal, as a multiple of its largest stored value:
-// 5/4 (the quadratic's overshoot on [0, 1]) times 1/3 (the largest total weight of its edge terms).
-constexpr double kCubicCorrectionReach = 1.25 / 3.0;
 namespace {
 
 // A face is left on the fast path only if its blend provably keeps at least this component
@@ -47,6 +46,63 @@ void markClamped(FieldStorage& storage, PhongFace& record, std::size_t face, con
 void markClamped(FieldStorage& storage, std::uint8_t& flags, std::size_t face, const FaceGeometry& geometry) {
     flags |= kClampFlag;
     addClampNormal(storage, face, geometry);
+}
+
+// A scalar cubic on the triangle in Bernstein form: c[i][j] multiplies 3!/(i! j! k!) a^i b^j c^k,
+// k = 3 - i - j, for the barycentric weights (a, b, c) of corners 0, 1, 2.
+using BernsteinCubic = std::array<std::array<double, 4>, 4>;
+
+// The cubic's blossom at three barycentric points (three de Casteljau steps, one per point).
+double blossom(BernsteinCubic c, const glm::dvec3 (&q)[3]) {
+    for (int degree = 3, step = 0; degree > 0; --degree, ++step)
+        for (int i = 0; i < degree; ++i)
+            for (int j = 0; i + j < degree; ++j)
+                c[i][j] = q[step].x * c[i + 1][j] + q[step].y * c[i][j + 1] + q[step].z * c[i][j];
+    return c[0][0];
+}
+
+// Whether a Cubic face's blend keeps at least kSafeMargin along the face normal on the whole
+// triangle: `along`, its cubic part's component in Bernstein form, less the correction's largest
+// drop. The correction is sum_k omega_k lambda_k V_k(t_k) with |V_k(t) . n| <= drop[k] (5/4 of
+// edge k's largest stored value along n: the quadratic through V(0), V(1/2), V(1) overshoots by at
+// most that on [0, 1]) and lambda_k = w_{k+2}. Its weights omega_k sum to 1, so it drops by at
+// most max_k lambda_k drop[k], and sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3
+// (docs/method.md, section 10, "Hemisphere"). Tested on the whole triangle first, then on 4, 16
+// and 64 equal parts, each part's Bernstein coefficients being blossoms at its corners (De
+// Casteljau subdivision; Farin, "Curves and Surfaces for CAGD", triangular Bezier patches): by the
+// convex hull property the lowest coefficient bounds the cubic there, tighter the smaller the part.
+bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
+    const double anyDrop = std::max({drop[0], drop[1], drop[2]}) / 3.0;
+    auto partStaysAbove = [&](const glm::dvec3 (&p)[3]) {
+        double lambdaMax[3] = {0.0, 0.0, 0.0};  // lambda_k = weight of corner k + 2, largest at a corner of the part
+        for (const glm::dvec3& x : p)
+            for (int k = 0; k < 3; ++k) lambdaMax[k] = std::max(lambdaMax[k], x[(k + 2) % 3]);
+        double correction = 0.0;
+        for (int k = 0; k < 3; ++k) correction = std::max(correction, lambdaMax[k] * drop[k]);
+        const double floor = kSafeMargin + std::min(anyDrop, correction);
+        for (int i = 0; i <= 3; ++i)
+            for (int j = 0; i + j <= 3; ++j) {
+                glm::dvec3 q[3];
+                int m = 0;
+                for (int r = 0; r < i; ++r) q[m++] = p[0];
+                for (int r = 0; r < j; ++r) q[m++] = p[1];
+                while (m < 3) q[m++] = p[2];
+                if (blossom(along, q) < floor) return false;
+            }
+        return true;
+    };
+    for (int parts = 1; parts <= 8; parts *= 2) {
+        const double h = 1.0 / parts;
+        auto at = [&](int i, int j) { return glm::dvec3(1.0 - (i + j) * h, i * h, j * h); };
+        bool above = true;
+        for (int i = 0; i < parts && above; ++i)
+            for (int j = 0; i + j < parts && above; ++j) {
+                above = partStaysAbove({at(i, j), at(i + 1, j), at(i, j + 1)});
+                if (above && i + j + 1 < parts) above = partStaysAbove({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+            }
+        if (above) return true;
+    }
+    return false;
 }
 
 double lowestVertexNormal(const FieldStorage& storage, const PhongFace& record, const glm::dvec3& ng) {
@@ -169,7 +225,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
         r.flags = static_cast<std::uint8_t>(exponent << kCubicCorrectionShift);
         const float correctionScale = exponent ? r.correctionScale() : 0.0f;
         // The stored values, decoded, for the hemisphere test.
-        double lowest = 1.0, largestDrop = 0.0;
+        double drop[3] = {0.0, 0.0, 0.0};  // per edge: 5/4 of its largest correction value along ng
         for (int k = 0; k < 3; ++k) {
             for (int side = 0; side < 2; ++side) {
                 const glm::dvec3& e = controls.edge[2 * (3 * f + std::size_t(k)) + std::size_t(side)];
@@ -187,18 +243,20 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
                     r.correction[k][s][i] = static_cast<std::int16_t>(encodeScaled(v[i], correctionScale, kInt16Max));
                     stored[i] = double(r.correction[k][s][i]) * double(correctionScale);
                 }
-                largestDrop = std::max(largestDrop, std::abs(glm::dot(stored, ng)));
+                drop[k] = std::max(drop[k], 1.25 * std::abs(glm::dot(stored, ng)));
             }
         }
         r.centre = static_cast<std::uint8_t>(std::lround(std::clamp(controls.centre[f], 0.0, 1.0) * double(kUint8Max)));
         const glm::dvec3 centre = cubicCentreControl(n, edge, cubicCentreStep(double(r.centre) / double(kUint8Max)));
-        lowest = std::min({glm::dot(n[0], ng), glm::dot(n[1], ng), glm::dot(n[2], ng), glm::dot(centre, ng)});
-        for (const glm::dvec3& e : edge) lowest = std::min(lowest, glm::dot(e, ng));
-        // The cubic is a convex combination of its controls on the triangle. The correction is
-        // sum_k omega_k lambda_k V_k(t_k) with |V_k(t)| <= 5/4 of its largest value (the quadratic
-        // through V(0), V(1/2), V(1)) and sum_k omega_k lambda_k <= 1/3 (docs/method.md, section 10,
-        // "Hemisphere"), so it lowers the blend by at most 5/12 of its largest value.
-        if (lowest - kCubicCorrectionReach * largestDrop < kSafeMargin) markClamped(storage, r.flags, f, geometry);
+        // The cubic's component along the face normal, in Bernstein form (edge k's controls are
+        // edge[2k] next to corner k and edge[2k + 1] next to corner k + 1).
+        BernsteinCubic along{};
+        along[3][0] = glm::dot(n[0], ng), along[0][3] = glm::dot(n[1], ng), along[0][0] = glm::dot(n[2], ng);
+        along[2][1] = glm::dot(edge[0], ng), along[1][2] = glm::dot(edge[1], ng);
+        along[0][2] = glm::dot(edge[2], ng), along[0][1] = glm::dot(edge[3], ng);
+        along[1][0] = glm::dot(edge[4], ng), along[2][0] = glm::dot(edge[5], ng);
+        along[1][1] = glm::dot(centre, ng);
+        if (!cubicStaysAbove(along, drop)) markClamped(storage, r.flags, f, geometry);
     }
 }
 
