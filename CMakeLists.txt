@@ -53,6 +53,8 @@ set(BSNORMAL_SOURCES
     src/build/6b_cubic_controls.cpp
     src/build/7_face_records.cpp
     src/eval/kernels.cpp
+    src/eval/derivatives.cpp
+    src/texture_derivatives.cpp
     src/io/load_mesh.cpp
     src/io/messages.cpp
     src/io/weld.cpp

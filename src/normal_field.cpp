@@ -4,6 +4,7 @@
 #include <bsnormal/normal_field.hpp>
 
 #include "build/pipeline.hpp"
+#include "eval/derivatives.hpp"
 #include "eval/kernels.hpp"
 #include "eval/records.hpp"
 
@@ -22,6 +23,17 @@ NormalField NormalField::build(const MeshView& mesh, const Options& options) {
 
 void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept {
     if (storage_) detail::evaluateMany(*storage_, hits, normals);
+}
+
+NormalDerivatives NormalField::evaluateNormalDerivatives(std::uint32_t face, glm::vec2 barycentric) const noexcept {
+    NormalDerivatives d{evaluateNormal(face, barycentric), glm::vec3(0.0f), glm::vec3(0.0f)};
+    if (storage_) detail::normalDerivatives(*storage_, face, barycentric, d.normal, d.dndu, d.dndv);
+    return d;
+}
+
+void NormalField::evaluateNormalDerivatives(std::span<const Hit> hits, std::span<NormalDerivatives> out) const noexcept {
+    assert(hits.size() == out.size());
+    for (std::size_t i = 0; i < hits.size(); ++i) out[i] = evaluateNormalDerivatives(hits[i].face, hits[i].barycentric);
 }
 
 glm::vec3 NormalField::vertexNormal(std::uint32_t face, int corner) const noexcept {

@@ -5,4 +5,5 @@
 #include <bsnormal/mesh.hpp>
 #include <bsnormal/mesh_view.hpp>
 #include <bsnormal/normal_field.hpp>
+#include <bsnormal/texture_derivatives.hpp>
 #include <bsnormal/options.hpp>

@@ -24,6 +24,14 @@ namespace detail {
 struct FieldStorage;  // what a build made; defined in the library only
 }
 
+/// The shading normal at a point of a face and its derivatives with respect to the barycentrics
+/// (NormalField::evaluateNormalDerivatives). Object space; the derivatives per unit barycentric.
+struct NormalDerivatives {
+    glm::vec3 normal;  ///< unit, bit for bit NormalField::evaluateNormal's
+    glm::vec3 dndu;    ///< d normal / du at fixed v: along the parametric direction p1 - p0
+    glm::vec3 dndv;    ///< d normal / dv at fixed u: along the parametric direction p2 - p0
+};
+
 /// An immutable normal field over one mesh. Build once (allocates, may throw), then evaluate from
 /// any number of threads (const, noexcept, allocation-free). Copies share nothing mutable.
 class BSNORMAL_API NormalField {
@@ -67,6 +75,32 @@ public:
     /// hits[i].barycentric), bit for bit, without a call per hit. Precondition: the spans have the
     /// same size (asserted in debug builds). Hits in any order; sorted by face is fastest.
     void evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept;
+
+    /// The normal of evaluateNormal and its derivatives with respect to (u, v), for ray
+    /// differentials, texture filtering and bump mapping (texture_derivatives.hpp turns them into
+    /// derivatives with respect to texture coordinates).
+    ///
+    /// Same arguments and precondition as evaluateNormal. `normal` is evaluateNormal(face,
+    /// barycentric) bit for bit. `dndu` is the derivative of that unit normal with respect to u
+    /// holding v fixed (the first corner's weight 1 - u - v takes up the change), i.e. along the
+    /// face's parametric direction p1 - p0 of p(u, v) = (1 - u - v) p0 + u p1 + v p2; `dndv` the
+    /// same for v, along p2 - p0. Both are derivatives of the normalized normal, so they are
+    /// tangential: dot(normal, dndu) = dot(normal, dndv) = 0 up to float rounding. They are the
+    /// face's own: across an edge the field is continuous but its derivatives generally jump, and
+    /// at points on an edge or corner (folds' detached corners included, which simply belong to
+    /// the face's own function) they are those of this face's formula. Zero for Method::Flat.
+    /// Where Method::BSpline or Method::Cubic lift a blend into the face plane (see
+    /// evaluateNormal), they are the derivatives of the lifted function; on the boundary of that
+    /// region (where the function has a kink) the one-sided derivative of the side the evaluation
+    /// took; zero where the blend left no direction and the face normal is returned. Finite
+    /// wherever the normal is. Computed in float from the same record as the normal (cost beside
+    /// evaluateNormal's: docs/generated/results.md); the formulas are in docs/method.md, section 11.
+    NormalDerivatives evaluateNormalDerivatives(std::uint32_t face, glm::vec2 barycentric) const noexcept;
+
+    /// evaluateNormalDerivatives for many hits: out[i] = evaluateNormalDerivatives(hits[i].face,
+    /// hits[i].barycentric), bit for bit. Precondition: the spans have the same size (asserted in
+    /// debug builds).
+    void evaluateNormalDerivatives(std::span<const Hit> hits, std::span<NormalDerivatives> out) const noexcept;
 
     /// The unit vertex normal the field interpolates at `corner` (0, 1, 2) of `face`: the face
     /// normal for Method::Flat. Always at least 1e-3 along the face's normal (for a face with a

@@ -83,3 +83,28 @@ TEST_CASE("Evaluation allocates nothing: evaluateNormal, evaluateNormals, vertex
         CHECK(std::isfinite(sum.x + sum.y + sum.z));  // the loop's results are used
     }
 }
+
+TEST_CASE("Derivatives allocate nothing: evaluateNormalDerivatives, single and batch, textureDerivatives",
+          "[ownership][derivatives]") {
+    const suite::Surface torus = suite::torus(24, 8);
+    const std::vector<glm::vec2> points = test::closedTriangleGrid(4);
+    for (Method method : test::kMethods) {
+        INFO(toString(method));
+        const auto field = NormalField::build(torus.mesh.viewWithoutNormals(), {method});
+        std::vector<Hit> hits;
+        for (std::uint32_t f = 0; f < field.faceCount(); ++f)
+            for (const glm::vec2 at : points) hits.push_back({f, at});
+        std::vector<NormalDerivatives> batch(hits.size());
+        const std::size_t before = tAllocations;
+        glm::vec3 sum(0.0f);
+        for (const Hit& hit : hits) {
+            const NormalDerivatives d = field.evaluateNormalDerivatives(hit.face, hit.barycentric);
+            const TextureDerivatives t = textureDerivatives(d, {0.0f, 0.0f}, {1.0f, 0.25f}, {0.5f, 1.0f});
+            sum += d.normal + d.dndu + d.dndv + t.dds + t.ddt;
+        }
+        field.evaluateNormalDerivatives(hits, batch);
+        const std::size_t during = tAllocations - before;
+        CHECK(during == 0);
+        CHECK(std::isfinite(sum.x + sum.y + sum.z));
+    }
+}
