@@ -1,5 +1,6 @@
 // evaluateNormal per method over prepared hits, random and coherent, beside a hand-written inline
-// Phong over indexed vertex normals (what a renderer would otherwise write).
+// Phong over indexed vertex normals (what a renderer would otherwise write), and
+// evaluateNormalDerivatives per method beside it.
 //
 // Counter ns_per_eval: wall time of one evaluation. Compare methods within one run only.
 
@@ -64,6 +65,24 @@ void BM_EvaluateBatch(benchmark::State& state, Method method) {
     report(state, hits.size());
 }
 
+// evaluateNormalDerivatives over the same hits: the normal and its two derivatives, beside
+// BM_Evaluate's normal alone.
+void BM_EvaluateDerivatives(benchmark::State& state, Method method) {
+    const auto order = static_cast<Order>(state.range(0));
+    const NormalField& field = fieldFor(method, std::size_t(state.range(1)));
+    const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
+    for (auto _ : state) {
+        glm::vec3 sum(0.0f);
+        for (const Hit& h : hits) {
+            const NormalDerivatives d = field.evaluateNormalDerivatives(h.face, h.barycentric);
+            sum += d.normal + d.dndu + d.dndv;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.counters["faces"] = double(field.faceCount());
+    report(state, hits.size());
+}
+
 // What a user writes without bsnormal: indexed vertex normals, blended and normalized inline.
 void BM_InlinePhong(benchmark::State& state) {
     const auto order = static_cast<Order>(state.range(0));
@@ -100,6 +119,15 @@ void evaluateSizes(benchmark::internal::Benchmark* b) {
     b->Unit(benchmark::kMillisecond);
 }
 
+// The derivatives at the two sizes results.md compares them at: coherent over 50K faces, random
+// over 1M.
+void derivativeSizes(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"coherent", "faces"});
+    for (int order : {kRandom, kCoherent})
+        for (std::int64_t faces : {50000, 1000000}) b->Args({order, faces});
+    b->Unit(benchmark::kMillisecond);
+}
+
 [[maybe_unused]] const bool registered = [] {
     for (Method m : kMethods)
         benchmark::RegisterBenchmark(runName("BM_Evaluate", m).c_str(), BM_Evaluate, m)
@@ -107,6 +135,9 @@ void evaluateSizes(benchmark::internal::Benchmark* b) {
     for (Method m : kMethods)
         benchmark::RegisterBenchmark(runName("BM_EvaluateBatch", m).c_str(), BM_EvaluateBatch, m)
             ->Apply(evaluateSizes);
+    for (Method m : kMethods)
+        benchmark::RegisterBenchmark(runName("BM_EvaluateDerivatives", m).c_str(), BM_EvaluateDerivatives, m)
+            ->Apply(derivativeSizes);
     benchmark::RegisterBenchmark("BM_InlinePhong", BM_InlinePhong)->Apply(evaluateSizes);
     return true;
 }();

@@ -26,9 +26,9 @@ void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3
 }
 
 NormalDerivatives NormalField::evaluateNormalDerivatives(std::uint32_t face, glm::vec2 barycentric) const noexcept {
-    NormalDerivatives d{evaluateNormal(face, barycentric), glm::vec3(0.0f), glm::vec3(0.0f)};
-    if (storage_) detail::normalDerivatives(*storage_, face, barycentric, d.normal, d.dndu, d.dndv);
-    return d;
+    const glm::vec3 normal = evaluateNormal(face, barycentric);
+    if (!storage_) return {normal, glm::vec3(0.0f), glm::vec3(0.0f)};
+    return detail::normalDerivatives(*storage_, face, barycentric, normal);
 }
 
 void NormalField::evaluateNormalDerivatives(std::span<const Hit> hits, std::span<NormalDerivatives> out) const noexcept {

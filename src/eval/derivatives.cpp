@@ -137,8 +137,8 @@ VecJet cubicBlend(const CubicFace& r, float edgeScale, const CornerJets& w) {
 // below the face (m + (1e-5 |m| - m.f) f: the derivative of the lifted function, taken on the side
 // the evaluation took), then of the normalization, d(m / |m|) = (dm - n (n . dm)) / |m|, with the
 // kernel's own n. Zero where finishClamped fell back to the face normal.
-void finishDerivatives(VecJet m, bool clamped, const FieldStorage& s, std::uint32_t face, const glm::vec3& n,
-                       glm::vec3& dndu, glm::vec3& dndv) {
+[[gnu::always_inline]] inline NormalDerivatives finishDerivatives(VecJet m, bool clamped, const FieldStorage& s,
+                                                                std::uint32_t face, glm::vec3 n) {
     if (clamped) [[unlikely]] {
         const glm::vec3& f = s.clampNormal(face);
         const float below = glm::dot(m.v, f);
@@ -150,43 +150,37 @@ void finishDerivatives(VecJet m, bool clamped, const FieldStorage& s, std::uint3
             m.du += liftU * f;
             m.dv += liftV * f;
         }
-        if (!(glm::dot(m.v, m.v) > 1e-24f)) {
-            dndu = dndv = glm::vec3(0.0f);
-            return;
-        }
+        if (!(glm::dot(m.v, m.v) > 1e-24f)) return {n, glm::vec3(0.0f), glm::vec3(0.0f)};
     }
     const float inverseLength = 1.0f / std::sqrt(glm::dot(m.v, m.v));
-    dndu = (m.du - glm::dot(n, m.du) * n) * inverseLength;
-    dndv = (m.dv - glm::dot(n, m.dv) * n) * inverseLength;
+    return {n, (m.du - glm::dot(n, m.du) * n) * inverseLength, (m.dv - glm::dot(n, m.dv) * n) * inverseLength};
 }
 
 }  // namespace
 
-void normalDerivatives(const FieldStorage& s, std::uint32_t face, glm::vec2 uv, const glm::vec3& normal,
-                       glm::vec3& dndu, glm::vec3& dndv) noexcept {
+NormalDerivatives normalDerivatives(const FieldStorage& s, std::uint32_t face, glm::vec2 uv, glm::vec3 normal) noexcept {
     assert(face < s.faceCount);
     const CornerJets w = cornerJets(uv);
     switch (s.method) {
     case Method::Phong: {
         const PhongFace& r = s.phong[face];
-        return finishDerivatives(phongBlend(r, s.vertexNormals.data(), w), r.clamped(), s, face, normal, dndu, dndv);
+        return finishDerivatives(phongBlend(r, s.vertexNormals.data(), w), r.clamped(), s, face, normal);
     }
     case Method::PN: {
         const PNFace& r = s.pn[face];
-        return finishDerivatives(pnBlend(r, w), r.clamped(), s, face, normal, dndu, dndv);
+        return finishDerivatives(pnBlend(r, w), r.clamped(), s, face, normal);
     }
     case Method::BSpline: {
         const BSplineFace& r = s.bspline[face];
-        return finishDerivatives(bsplineBlend(r, s.midScale, s.skewScale, w), r.clamped(), s, face, normal, dndu,
-                                 dndv);
+        return finishDerivatives(bsplineBlend(r, s.midScale, s.skewScale, w), r.clamped(), s, face, normal);
     }
     case Method::Cubic: {
         const CubicFace& r = s.cubic[face];
-        return finishDerivatives(cubicBlend(r, s.edgeScale, w), r.clamped(), s, face, normal, dndu, dndv);
+        return finishDerivatives(cubicBlend(r, s.edgeScale, w), r.clamped(), s, face, normal);
     }
     case Method::Flat: break;
     }
-    dndu = dndv = glm::vec3(0.0f);  // Flat: one normal per face
+    return {normal, glm::vec3(0.0f), glm::vec3(0.0f)};  // Flat: one normal per face
 }
 
 }  // namespace bsnormal::detail

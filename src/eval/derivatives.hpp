@@ -7,6 +7,8 @@
 
 #include "eval/records.hpp"
 
+#include <bsnormal/normal_field.hpp>
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -14,11 +16,11 @@
 
 namespace bsnormal::detail {
 
-/// d/du and d/dv of the unit normal `normal` that the field's kernel returned for (face, uv),
-/// holding the other barycentric fixed: tangential to `normal` (to rounding). Zero for Flat, at
-/// points where the finishing step fell back to the face normal, and for a null storage.
-/// Precondition: storage.faceCount > face. No allocation, no exception.
-void normalDerivatives(const FieldStorage& storage, std::uint32_t face, glm::vec2 uv, const glm::vec3& normal,
-                       glm::vec3& dndu, glm::vec3& dndv) noexcept;
+/// `normal`, the unit normal that the field's kernel returned for (face, uv), with its d/du and d/dv
+/// holding the other barycentric fixed: tangential to `normal` (to rounding). Zero for Flat and at
+/// points where the finishing step fell back to the face normal. Precondition: storage.faceCount >
+/// face. No allocation, no exception.
+NormalDerivatives normalDerivatives(const FieldStorage& storage, std::uint32_t face, glm::vec2 uv,
+                                    glm::vec3 normal) noexcept;
 
 }  // namespace bsnormal::detail
