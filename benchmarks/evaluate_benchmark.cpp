@@ -83,6 +83,21 @@ void BM_EvaluateDerivatives(benchmark::State& state, Method method) {
     report(state, hits.size());
 }
 
+// evaluateNormalDerivatives over a batch of hits (prefetching records ahead).
+void BM_EvaluateDerivativesBatch(benchmark::State& state, Method method) {
+    const auto order = static_cast<Order>(state.range(0));
+    const NormalField& field = fieldFor(method, std::size_t(state.range(1)));
+    const std::vector<Hit>& hits = hitsFor(field.faceCount(), order);
+    std::vector<NormalDerivatives> out(hits.size());
+    for (auto _ : state) {
+        field.evaluateNormalDerivatives(hits, out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["faces"] = double(field.faceCount());
+    report(state, hits.size());
+}
+
 // What a user writes without bsnormal: indexed vertex normals, blended and normalized inline.
 void BM_InlinePhong(benchmark::State& state) {
     const auto order = static_cast<Order>(state.range(0));
@@ -137,6 +152,9 @@ void derivativeSizes(benchmark::internal::Benchmark* b) {
             ->Apply(evaluateSizes);
     for (Method m : kMethods)
         benchmark::RegisterBenchmark(runName("BM_EvaluateDerivatives", m).c_str(), BM_EvaluateDerivatives, m)
+            ->Apply(derivativeSizes);
+    for (Method m : kMethods)
+        benchmark::RegisterBenchmark(runName("BM_EvaluateDerivativesBatch", m).c_str(), BM_EvaluateDerivativesBatch, m)
             ->Apply(derivativeSizes);
     benchmark::RegisterBenchmark("BM_InlinePhong", BM_InlinePhong)->Apply(evaluateSizes);
     return true;

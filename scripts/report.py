@@ -375,16 +375,18 @@ def benchmarks_section(medians):
                      for s in EVALUATE_SIZES]
             w(f"| {label} | " + " | ".join(cells) + " |")
         w("")
-    w("**Derivatives** (`evaluateNormalDerivatives`: the normal and its d/du, d/dv) beside `evaluateNormal`, ns per hit")
+    w("**Derivatives**: `evaluateNormalDerivatives` (the normal and its d/du, d/dv), per hit and in a batch,")
+    w("beside `evaluateNormal`, ns per hit; ratio: per-hit derivatives / evaluateNormal")
     w("")
-    w("| method | coherent 50K: normal | derivatives | ratio | random 1M: normal | derivatives | ratio |")
-    w("|---|---|---|---|---|---|---|")
+    w("| method | coherent 50K: normal | derivatives | batch | ratio | random 1M: normal | derivatives | batch | ratio |")
+    w("|---|---|---|---|---|---|---|---|---|")
     for m in BENCH_NAME:
         cells = []
         for coherent, faces in ((1, 50000), (0, 1000000)):
             normal = bench(medians, run_name("BM_Evaluate", m, coherent=coherent, faces=faces))
             derivatives = bench(medians, run_name("BM_EvaluateDerivatives", m, coherent=coherent, faces=faces))
-            cells += [fmt(normal, 2), fmt(derivatives, 2),
+            batch = bench(medians, run_name("BM_EvaluateDerivativesBatch", m, coherent=coherent, faces=faces))
+            cells += [fmt(normal, 2), fmt(derivatives, 2), fmt(batch, 2),
                       f"{derivatives / normal:.2f}x" if normal and derivatives else "-"]
         w(f"| {LABEL[m]} | " + " | ".join(cells) + " |")
     w("")
