@@ -83,7 +83,7 @@ void BM_EvaluateDerivatives(benchmark::State& state, Method method) {
     report(state, hits.size());
 }
 
-// evaluateNormalDerivatives over a batch of hits (prefetching records ahead).
+// evaluateNormalDerivatives over a batch of hits.
 void BM_EvaluateDerivativesBatch(benchmark::State& state, Method method) {
     const auto order = static_cast<Order>(state.range(0));
     const NormalField& field = fieldFor(method, std::size_t(state.range(1)));

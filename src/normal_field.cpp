@@ -33,18 +33,7 @@ NormalDerivatives NormalField::evaluateNormalDerivatives(std::uint32_t face, glm
 
 void NormalField::evaluateNormalDerivatives(std::span<const Hit> hits, std::span<NormalDerivatives> out) const noexcept {
     assert(hits.size() == out.size());
-    if (!storage_) {
-        for (std::size_t i = 0; i < hits.size(); ++i) out[i] = evaluateNormalDerivatives(hits[i].face, hits[i].barycentric);
-        return;
-    }
-    // Each hit's work is long enough that the processor cannot run ahead to the next hit's record
-    // by itself: its record is prefetched a few hits ahead (the same per-hit code, so the same bits).
-    constexpr std::size_t kAhead = 8;
-    for (std::size_t i = 0; i < hits.size(); ++i) {
-        if (i + kAhead < hits.size()) detail::prefetchRecord(*storage_, hits[i + kAhead].face);
-        out[i] = detail::normalDerivatives(*storage_, hits[i].face, hits[i].barycentric,
-                                           evaluateNormal(hits[i].face, hits[i].barycentric));
-    }
+    for (std::size_t i = 0; i < hits.size(); ++i) out[i] = evaluateNormalDerivatives(hits[i].face, hits[i].barycentric);
 }
 
 glm::vec3 NormalField::vertexNormal(std::uint32_t face, int corner) const noexcept {

@@ -23,24 +23,4 @@ namespace bsnormal::detail {
 NormalDerivatives normalDerivatives(const FieldStorage& storage, std::uint32_t face, glm::vec2 uv,
                                     glm::vec3 normal) noexcept;
 
-/// A hint to load `face`'s record (and for Phong its vertex-normal indices) into the cache: for
-/// batch loops over scattered hits. Precondition: face < storage.faceCount.
-inline void prefetchRecord(const FieldStorage& storage, std::uint32_t face) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-    switch (storage.method) {
-    case Method::Flat: __builtin_prefetch(storage.faceNormals.data() + face); break;
-    case Method::Phong: __builtin_prefetch(storage.phong.data() + face); break;
-    case Method::PN: __builtin_prefetch(storage.pn.data() + face); break;
-    case Method::BSpline: __builtin_prefetch(storage.bspline.data() + face); break;
-    case Method::Cubic:
-        __builtin_prefetch(storage.cubic.data() + face);
-        __builtin_prefetch(reinterpret_cast<const char*>(storage.cubic.data() + face) + 64);
-        break;
-    }
-#else
-    (void)storage;
-    (void)face;
-#endif
-}
-
 }  // namespace bsnormal::detail
