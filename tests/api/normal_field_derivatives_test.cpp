@@ -156,10 +156,19 @@ struct Tally {
     double worstUncertainty = 0.0;
 };
 
-// Every face with a normal of its own, at interiorPoints(): the single form against evaluateNormal
-// and against the finite differences of the stencils on `side`.
-void compare(const NormalField& field, const Mesh& mesh, Side side, Tally& t) {
-    const std::vector<glm::vec2> points = interiorPoints();
+// A denser set for the search of lifted points: a grid of step 2^-5 with every barycentric at
+// least 0.05 (in units of 2^-10 again).
+std::vector<glm::vec2> interiorGrid() {
+    std::vector<glm::vec2> points;
+    for (int i = 64; i <= 1024 - 128; i += 32)
+        for (int j = 64; i + j <= 1024 - 64; j += 32) points.emplace_back(float(i) / 1024.0f, float(j) / 1024.0f);
+    return points;
+}
+
+// Every face with a normal of its own, at `points`: the single form against evaluateNormal and
+// against the finite differences of the stencils on `side`.
+void compare(const NormalField& field, const Mesh& mesh, Side side, Tally& t,
+             const std::vector<glm::vec2>& points = interiorPoints()) {
     for (std::uint32_t face = 0; face < field.faceCount(); ++face) {
         const glm::dvec3 faceNormal = test::faceNormal(mesh, face);
         if (faceNormal == glm::dvec3(0.0)) continue;
@@ -235,21 +244,27 @@ TEST_CASE("Normal derivatives where BSpline and Cubic lift the blend are those o
           "[derivatives][real]") {
     // Flagged faces whose blend is lifted over a whole stencil: the baked real assets have them
     // (docs/method.md, sections 7 and 10).
-    std::size_t lifted = 0;
+    // Every asset at the usual points, and the three where those points met lifted stencils on the
+    // denser grid. Cubic's bound flags many faces (method.md, section 10), but at none of these
+    // points is a whole Cubic stencil lifted: its lift goes through the same finishing code.
+    std::size_t lifted[2] = {0, 0};
+    const std::vector<glm::vec2> grid = interiorGrid();
     for (const Case& c : realAssetCases())
         for (const Method method : {Method::BSpline, Method::Cubic}) {
             const NormalField field = NormalField::build(c.view, {method, VertexWeighting::Angle, c.crease});
+            const bool dense = method == Method::BSpline &&
+                               (c.name == "fandisk_1000.obj" || c.name == "fandisk_2000.obj" || c.name == "teapot_2000_baked.obj");
             Tally t;
-            compare(field, c.mesh, Side::Lifted, t);
+            compare(field, c.mesh, Side::Lifted, t, dense ? grid : interiorPoints());
             INFO(c.name << ", " << toString(method) << ": " << t.compared << " lifted stencils, worst "
                         << t.worst);
             CHECK(t.failed == 0);
             CHECK(t.notIdentical == 0);
             CHECK(t.notTangential == 0);
-            lifted += t.compared;
+            lifted[method == Method::Cubic] += t.compared;
         }
-    INFO("lifted stencils compared: " << lifted);
-    CHECK(lifted > 0);  // else this test checked nothing
+    INFO("lifted stencils compared: BSpline " << lifted[0] << ", Cubic " << lifted[1]);
+    CHECK(lifted[0] > 0);  // else this test checked nothing
 }
 
 TEST_CASE("Normal derivatives are zero for Flat, and the normal is evaluateNormal's at corners and edges too",
