@@ -110,6 +110,27 @@ if(BSNORMAL_WITH_TESTS)
                     CHECKS -DMIN_DIFFERING=0.03 -DMIN_MEAN_DIFF=0.1)
     bsn_render_test(compare "--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
                     CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
+    # The diagnostic shadings and the close-up: pictures with content, unlike the paper's lighting
+    # of the same view. A zebra picture at one sample a pixel has exactly three colours (a light
+    # band, a dark band, the background; measured 3), hence MIN_COLOURS 3. Zebra B-spline against
+    # Phong on the Monkey's close-up: measured 0.27 of the pixels differing, by 55 on average.
+    bsn_render_test(zebra_close_up "--shading;zebra;--model;ball;--view;close;--size;64x48"
+                    DIFFERENT_FROM --model ball --view close --size 64x48 CHECKS -DMIN_COLOURS=3)
+    bsn_render_test(zebra_bspline_unlike_phong
+                    "--shading;zebra;--method;bspline;--mesh;${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj;--up;y;--view;close;--size;64x48"
+                    DIFFERENT_FROM --shading zebra --method phong --mesh ${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj --up y
+                    --view close --size 64x48 CHECKS -DMIN_COLOURS=3)
+    bsn_render_test(normals "--shading;normals;--size;64x48" DIFFERENT_FROM --size 64x48)
+    # The bend of the mirror directions, on the grazing scene: on against off differs in 0.011 of
+    # the pixels by 1.03 on average (measured), hence the thresholds 0.005 and 0.3; --bend-reflections
+    # both renders each method twice.
+    bsn_render_test(bend_reflections "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene;--method;bspline;--size;64x48"
+                    DIFFERENT_FROM --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene --method bspline --no-bend-reflections
+                    --size 64x48 CHECKS -DMIN_DIFFERING=0.005 -DMIN_MEAN_DIFF=0.3)
+    bsn_render_test(bend_reflections_both
+                    "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene;--compare;phong,bspline;--bend-reflections;both;--columns;2;--size;64x48"
+                    CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
+    bsn_render_test(bad_shading "--shading;gouraud" CHECKS "-DEXPECT_ERROR=--shading: expected paper, zebra or normals")
     bsn_render_test(example_scene "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48")
     # Mesh files: real ones from the repository's test meshes (y-up, per-corner normals, open),
     # with each of their options.

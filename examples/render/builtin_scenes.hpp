@@ -20,6 +20,11 @@ std::string_view defaultSceneText();
 /// The Monkey is read from dataDirectory() when the scene's meshes are loaded.
 Scene defaultScene();
 
+/// The stage's close-up camera (--view close): nearer, narrower and a little above the stage's,
+/// aimed at the upper half of the fitted object (in [-1,1]^2 x [0,2]), so that the faces of a
+/// coarse mesh are large on screen.
+CameraSpec closeUpCamera();
+
 /// The stage (floor, lights, camera) with `object` added (its mesh, up axis and crease angle as
 /// given), fitted onto the floor and with the stage's material `model`.
 Scene stageScene(SceneObject object);

@@ -86,12 +86,30 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
             cli.methods = parseMethodList(flag, value());
             if (!cli.compare && cli.methods.size() != 1)
                 throw UsageError("--method: one method only (use --compare for several)");
-        } else if (flag == "--terminator") {
+        } else if (flag == "--terminator" || flag == "--bend-reflections") {
             const std::string_view v = value();
-            if (v == "off") cli.terminator = CommandLine::Terminator::Off;
-            else if (v == "on") cli.terminator = CommandLine::Terminator::On;
-            else if (v == "both") cli.terminator = CommandLine::Terminator::Both;
-            else throw UsageError("--terminator: expected off, on or both, got '" + std::string(v) + "'");
+            CommandLine::Terminator& setting = flag == "--terminator" ? cli.terminator : cli.bendReflections;
+            if (v == "off") setting = CommandLine::Terminator::Off;
+            else if (v == "on") setting = CommandLine::Terminator::On;
+            else if (v == "both") setting = CommandLine::Terminator::Both;
+            else throw UsageError(std::string(flag) + ": expected off, on or both, got '" + std::string(v) + "'");
+        } else if (flag == "--shading") {
+            const std::string_view v = value();
+            if (v == "paper") cli.shading = ShadingMode::Paper;
+            else if (v == "zebra") cli.shading = ShadingMode::Zebra;
+            else if (v == "normals") cli.shading = ShadingMode::Normals;
+            else throw UsageError("--shading: expected paper, zebra or normals, got '" + std::string(v) + "'");
+        } else if (flag == "--no-bend-reflections") {
+            cli.bendReflections = CommandLine::Terminator::Off;
+        } else if (flag == "--view") {
+            stageOnly.push_back(flag);
+            const std::string_view v = value();
+            if (v == "close") cli.closeUp = true;
+            else if (v == "stage") cli.closeUp = false;
+            else throw UsageError("--view: expected stage or close, got '" + std::string(v) + "'");
+        } else if (flag == "--turn") {
+            stageOnly.push_back(flag);
+            cli.turnDegrees = float(parseInt(flag, value(), -360, 360));
         } else if (flag == "--size") {
             const std::string_view v = value();
             const std::size_t x = v.find('x');
@@ -117,7 +135,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     if (!meshOnly.empty() && cli.source != CommandLine::Source::MeshFile)
         throw UsageError(std::string(meshOnly.front()) + ": only with --mesh (a scene file gives 'up' and 'normals' per object)");
     if (!stageOnly.empty() && cli.source != CommandLine::Source::MeshFile && cli.source != CommandLine::Source::Model)
-        throw UsageError(std::string(stageOnly.front()) + ": only with --mesh or --model (a scene file gives 'crease' per object)");
+        throw UsageError(std::string(stageOnly.front()) + ": only with --mesh or --model (a scene file gives 'crease' per object, and its own camera)");
     return cli;
 }
 
@@ -162,6 +180,22 @@ How to shade (objects that name their own method in a scene file keep it):
                         normals imply (on, Hanika 2021, via NormalField::shadowRayOrigin);
                         both: each method twice, side by side (default: on)
   --bounces N           mirror reflections per camera ray, 0..16 (default: the scene's, 1)
+  --shading paper|zebra|normals
+                        paper: the seed paper's lighting (default); zebra: reflection lines, a
+                          striped environment seen in the mirror direction of the shading
+                          normal (no lights, no shadows), whose lines bend where the normals
+                          kink; normals: the shading normal in false colour, 0.5 (n + 1) as RGB
+  --bend-reflections off|on|both
+                        on: the view's mirror direction (reflection rays, highlights) is taken
+                        about the shading normal bent by bsnormal::ensureValidReflection just
+                        enough to stay above the flat triangle (default); off: about the shading
+                        normal as it is, dropping reflection rays that would start into the
+                        surface; both: each method twice, side by side
+  --no-bend-reflections the same as --bend-reflections off
+  --view stage|close    with --mesh or --model: the stage's camera (default) or a close-up of
+                        the object's upper half, where single faces are large
+  --turn DEGREES        with --mesh or --model: turn the object about the up axis after fitting
+                        it, -360..360, counter-clockwise seen from above (default: 0)
 
 Output:
   --size WxH            pixels of one picture (default: 800x600)
@@ -173,7 +207,9 @@ Output:
 
 Standard output: one line per picture (method; triangles shaded by it, a floor that keeps its
 own method not counted; memory of the normal fields; prepare, BVH and trace wall times; processor
-time of all threads; rays traced by kind), then, as the last line,
+time of all threads; rays traced by kind; camera rays that hit an object, of them those whose
+mirror direction about the shading normal points below the flat triangle (mirror_below), and the
+normals the bend changes (bent; counted with the bend off too)), then, as the last line,
 "render_s=<seconds> peak_mb=<MiB>". render_s: wall time of preparing the geometry (subdivision,
 normal fields, Embree BVH) and tracing, summed over the pictures, PNG writing excluded.
 peak_mb: the process's peak resident memory (VmHWM). Errors go to stderr; exit status 1 for a

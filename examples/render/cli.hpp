@@ -3,6 +3,7 @@
 
 #include "method.hpp"
 #include "scene.hpp"
+#include "shading.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -14,7 +15,7 @@ namespace bsn_render {
 
 struct CommandLine {
     enum class Source { DefaultScene, SceneFile, Model, MeshFile };
-    enum class Terminator { Off, On, Both };
+    enum class Terminator { Off, On, Both };  ///< also the values of --bend-reflections
 
     Source source = Source::DefaultScene;
     std::filesystem::path sceneFile, meshFile;
@@ -25,6 +26,10 @@ struct CommandLine {
     std::vector<ShadingMethod> methods{ShadingMethod{}};  ///< one, or several with --compare
     bool compare = false;
     Terminator terminator = Terminator::On;
+    ShadingMode shading = ShadingMode::Paper;
+    Terminator bendReflections = Terminator::On;         ///< --bend-reflections off|on|both
+    bool closeUp = false;                                ///< --view close: the stage's close-up camera
+    float turnDegrees = 0.f;                             ///< --turn: Model, MeshFile, about the up axis
     int width = 800, height = 600;                       ///< of one picture (one panel)
     std::filesystem::path out = "bsn-render.png";
     std::optional<int> bounces;                          ///< overrides the scene's

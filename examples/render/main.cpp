@@ -13,6 +13,8 @@
 #include "scene_mesh.hpp"
 #include "tracer.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -35,6 +37,7 @@ Scene chooseScene(const CommandLine& cli) {
     SceneObject object;  // for --model and --mesh
     object.up = cli.up;
     object.creaseDegrees = cli.creaseDegrees;
+    object.transform = glm::rotate(glm::mat4(1.f), glm::radians(cli.turnDegrees), glm::vec3(0.f, 0.f, 1.f));
     switch (cli.source) {
     case CommandLine::Source::SceneFile: return loadSceneFile(cli.sceneFile);
     case CommandLine::Source::Model:
@@ -48,11 +51,18 @@ Scene chooseScene(const CommandLine& cli) {
     return defaultScene();
 }
 
-// The terminator settings to render each method with: off, on, or both side by side.
-std::vector<bool> terminatorOffsets(const CommandLine& cli) {
+Scene chooseView(const CommandLine& cli) {
+    Scene scene = chooseScene(cli);
+    if (cli.closeUp) scene.camera = closeUpCamera();
+    return scene;
+}
+
+// The settings to render each method with: off, on, or both side by side (--terminator,
+// --bend-reflections).
+std::vector<bool> settings(CommandLine::Terminator choice) {
     std::vector<bool> result;
-    if (cli.terminator != CommandLine::Terminator::On) result.push_back(false);
-    if (cli.terminator != CommandLine::Terminator::Off) result.push_back(true);
+    if (choice != CommandLine::Terminator::On) result.push_back(false);
+    if (choice != CommandLine::Terminator::Off) result.push_back(true);
     return result;
 }
 
@@ -64,13 +74,14 @@ struct Rendered {
 };
 
 Rendered render(const Scene& scene, const std::vector<TraceObject>& objects, const ShadingMethod& method,
-                bool terminatorOffset, const CommandLine& cli) {
+                bool terminatorOffset, bool bend, const CommandLine& cli) {
     Rendered r;
     const Clock::time_point start = Clock::now();
     const double cpuStart = cpuSeconds();
-    const Tracer tracer(scene, objects, {cli.bounces.value_or(scene.bounces), terminatorOffset}, cli.threads);
+    const TraceOptions options{cli.bounces.value_or(scene.bounces), terminatorOffset, bend, cli.shading};
+    const Tracer tracer(scene, objects, options, cli.threads);
     const Clock::time_point built = Clock::now();
-    const std::string title = method.name() + (terminatorOffset ? "" : " (terminator off)");
+    const std::string title = method.name() + (terminatorOffset ? "" : " (terminator off)") + (bend ? "" : " (no bend)");
     r.picture = tracer.render({cli.width, cli.height, cli.samples, cli.threads, cli.progress ? title : ""}, &r.rays);
     r.traceSeconds = seconds(built, Clock::now());
     r.bvhSeconds = seconds(start, built);
@@ -78,14 +89,15 @@ Rendered render(const Scene& scene, const std::vector<TraceObject>& objects, con
     return r;
 }
 
-std::string label(const ShadingMethod& method, bool terminatorOffset, std::size_t triangles, bool showTerminator) {
+std::string label(const ShadingMethod& method, bool terminatorOffset, bool bend, std::size_t triangles, const CommandLine& cli) {
     std::string text = method.label();
-    if (showTerminator) text += terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
+    if (cli.terminator == CommandLine::Terminator::Both) text += terminatorOffset ? ", TERMINATOR ON" : ", TERMINATOR OFF";
+    if (cli.bendReflections == CommandLine::Terminator::Both) text += bend ? ", BENT" : ", NOT BENT";
     return text + "\n" + std::to_string(triangles) + " TRIANGLES";
 }
 
 int run(const CommandLine& cli) {
-    const Scene scene = chooseScene(cli);
+    const Scene scene = chooseView(cli);
     // Read once, before the clock starts: render_s compares methods, which all start from these.
     const std::vector<SceneMesh> meshes = loadSceneMeshes(scene);
     std::vector<Image> pictures;
@@ -103,18 +115,21 @@ int run(const CommandLine& cli) {
         std::size_t fieldBytes = 0;
         for (const TraceObject& o : objects) fieldBytes += o.field.memoryBytes();
 
-        for (const bool terminatorOffset : terminatorOffsets(cli)) {
-            Rendered r = render(scene, objects, method, terminatorOffset, cli);
-            std::printf("method=%s terminator=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f cpu_s=%.4f "
-                        "camera_rays=%llu shadow_rays=%llu reflection_rays=%llu\n",
-                        method.name().c_str(), terminatorOffset ? "on" : "off", triangles, double(fieldBytes) / 1024.0,
-                        prepareSeconds, r.bvhSeconds, r.traceSeconds, prepareCpuSeconds + r.cpuSeconds,
-                        (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow, (unsigned long long)r.rays.reflection);
-            renderSeconds += prepareSeconds + r.bvhSeconds + r.traceSeconds;
-            prepareSeconds = prepareCpuSeconds = 0.0;
-            labels.push_back(label(method, terminatorOffset, triangles, cli.terminator == CommandLine::Terminator::Both));
-            pictures.push_back(std::move(r.picture));
-        }
+        for (const bool terminatorOffset : settings(cli.terminator))
+            for (const bool bend : settings(cli.bendReflections)) {
+                Rendered r = render(scene, objects, method, terminatorOffset, bend, cli);
+                std::printf("method=%s terminator=%s bend=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f "
+                            "cpu_s=%.4f camera_rays=%llu shadow_rays=%llu reflection_rays=%llu hits=%llu mirror_below=%llu bent=%llu\n",
+                            method.name().c_str(), terminatorOffset ? "on" : "off", bend ? "on" : "off", triangles,
+                            double(fieldBytes) / 1024.0, prepareSeconds, r.bvhSeconds, r.traceSeconds,
+                            prepareCpuSeconds + r.cpuSeconds, (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow,
+                            (unsigned long long)r.rays.reflection, (unsigned long long)r.rays.hits,
+                            (unsigned long long)r.rays.mirrorBelow, (unsigned long long)r.rays.bent);
+                renderSeconds += prepareSeconds + r.bvhSeconds + r.traceSeconds;
+                prepareSeconds = prepareCpuSeconds = 0.0;
+                labels.push_back(label(method, terminatorOffset, bend, triangles, cli));
+                pictures.push_back(std::move(r.picture));
+            }
     }
 
     const int columns = cli.columns > 0 ? cli.columns : std::min<int>(4, int(pictures.size()));

@@ -28,7 +28,26 @@ glm::vec3 mirror(const glm::vec3& s, const glm::vec3& n);
 glm::vec3 lightTerm(const Material& material, const glm::vec3& intensity, const glm::vec3& n,
                     const glm::vec3& toLight, const glm::vec3& toViewer, float distance);
 
+/// The same with the specular term taken about `specularNormal` (the normal the view's mirror
+/// direction is taken about: bsnormal::ensureValidReflection's bent normal), the diffuse term and
+/// the test L.N > 0 about `n`.
+glm::vec3 lightTerm(const Material& material, const glm::vec3& intensity, const glm::vec3& n,
+                    const glm::vec3& specularNormal, const glm::vec3& toLight, const glm::vec3& toViewer, float distance);
+
 /// Kr I_reflected: the mirror term, Kr = material.reflect (grey).
 glm::vec3 reflectionTerm(const Material& material, const glm::vec3& reflectedIntensity);
+
+/// What a hit shows: the paper's lighting (the default), reflection lines, or the normal.
+enum class ShadingMode { Paper, Zebra, Normals };
+
+/// Reflection lines ("zebra"): the brightness of a striped environment seen along the unit
+/// direction `r`: `stripes` light and dark bands of equal width in the elevation angle
+/// asin(r.z) over [-90, 90] degrees (z is the world's up), 0.9 on a light band, 0.1 on a dark one.
+/// Seen in the mirror direction of the shading normal, the bands' edges follow the normal field:
+/// they bend where the field kinks and break where it jumps. `stripes` >= 1.
+float zebraStripe(const glm::vec3& r, int stripes);
+
+/// False colour of a unit normal: 0.5 (n + 1) per channel (x red, y green, z blue).
+glm::vec3 normalColour(const glm::vec3& n);
 
 }  // namespace bsn_render

@@ -3,6 +3,8 @@
 #include "progress.hpp"
 #include "shading.hpp"
 
+#include <bsnormal/reflection.hpp>
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -120,6 +122,25 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
     const glm::vec3 toViewer = -ray.direction;
     const Material& material = object.material;
 
+    // The view's mirror direction about ns can point into the flat triangle where ns leans away
+    // from ng at a grazing view; ensureValidReflection bends ns just enough for what uses that
+    // direction (the reflection ray, the highlight: (R.V) about L is (mirror of V).L). The
+    // diffuse term keeps ns. Counted both ways, so that one run with the bend off says what it
+    // would do.
+    const glm::vec3 bentNormal = bsnormal::ensureValidReflection(ns, ng, toViewer);
+    const bool bent = bentNormal != ns;
+    if (rays && depth == 0) {  // the camera rays' hits: the same whatever the bend does to later ones
+        ++rays->hits;
+        if (glm::dot(mirror(toViewer, ns), ng) < 0.f) ++rays->mirrorBelow;
+        if (bent) ++rays->bent;
+    }
+    const glm::vec3 mirrorNormal = options_.bendReflections ? bentNormal : ns;
+
+    // The diagnostic shadings: no lights, no secondary rays. The zebra reflects the view about
+    // the field's own normal, unbent: it shows the field, and looks the stripes up without a ray.
+    if (options_.shading == ShadingMode::Normals) return normalColour(ns);
+    if (options_.shading == ShadingMode::Zebra) return glm::vec3(zebraStripe(glm::normalize(mirror(toViewer, ns)), options_.zebraStripes));
+
     glm::vec3 result = ambientTerm(material, scene_.ambient);
 
     // Shadow rays start just above the flat triangle, or, with the terminator offset, above the
@@ -139,17 +160,18 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
         const glm::vec3 shadowRay = light.position - shadowOrigin;
         const float shadowDistance = glm::length(shadowRay);
         if (occluded(shadowOrigin, shadowRay / shadowDistance, shadowDistance * (1.f - 1e-5f))) continue;
-        result += lightTerm(material, light.intensity, ns, s, toViewer, distance);
+        result += lightTerm(material, light.intensity, ns, mirrorNormal, s, toViewer, distance);
     }
 
     if (depth < options_.bounces && material.reflect > 0.f) {
-        // The mirror direction about the shading normal, unless that points into the flat
-        // triangle (it can where ns leans away from ng): then the geometric mirror direction.
-        glm::vec3 mirrored = mirror(toViewer, ns);
-        if (glm::dot(mirrored, ng) <= 0.f) mirrored = mirror(toViewer, ng);
-        const Ray reflected{p + epsilon_ * ng, glm::normalize(mirrored)};
-        if (rays) ++rays->reflection;
-        result += reflectionTerm(material, intensity(reflected, depth + 1, rays));
+        // A mirror direction into the flat triangle is dropped: it would start inside the
+        // surface. With the bend on that happens only for a view along the surface (wo . ng = 0).
+        const glm::vec3 mirrored = mirror(toViewer, mirrorNormal);
+        if (glm::dot(mirrored, ng) > 0.f) {
+            const Ray reflected{p + epsilon_ * ng, glm::normalize(mirrored)};
+            if (rays) ++rays->reflection;
+            result += reflectionTerm(material, intensity(reflected, depth + 1, rays));
+        }
     }
     return result;
 }

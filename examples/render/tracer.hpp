@@ -7,6 +7,7 @@
 #include "geometry.hpp"
 #include "image.hpp"
 #include "scene.hpp"
+#include "shading.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -19,6 +20,12 @@ namespace bsn_render {
 struct TraceOptions {
     int bounces = 1;              ///< mirror reflections followed after the camera ray
     bool terminatorOffset = true; ///< shadow rays start at NormalField::shadowRayOrigin (Hanika 2021)
+    /// The view's mirror direction (reflection ray, specular highlight) is taken about the shading
+    /// normal bent by bsnormal::ensureValidReflection; off: about the shading normal as it is, and
+    /// a reflection ray that would start into the surface is dropped (no reflected light).
+    bool bendReflections = true;
+    ShadingMode shading = ShadingMode::Paper;
+    int zebraStripes = 12;        ///< ShadingMode::Zebra: bands over the 180 degrees of elevation
 };
 
 struct ImageOptions {
@@ -29,11 +36,18 @@ struct ImageOptions {
 };
 
 /// Rays traced, by kind: the work a picture took beside its time. The shading normals change it:
-/// they decide which lights face a hit (a shadow ray each) and where reflections go.
+/// they decide which lights face a hit (a shadow ray each) and where reflections go. Beside them,
+/// of the camera rays' hits on an object (`hits`): how many had a mirror
+/// direction of the view about the shading normal below the geometric surface (r . ng < 0, the
+/// rays a renderer must drop or that leak light), and how many shading normals
+/// bsnormal::ensureValidReflection bent (r . ng below its threshold; counted with the bend off
+/// too, as the normals it would bend).
 struct RayCounts {
     std::uint64_t camera = 0, shadow = 0, reflection = 0;
+    std::uint64_t hits = 0, mirrorBelow = 0, bent = 0;
     RayCounts& operator+=(const RayCounts& o) {
         camera += o.camera, shadow += o.shadow, reflection += o.reflection;
+        hits += o.hits, mirrorBelow += o.mirrorBelow, bent += o.bent;
         return *this;
     }
 };

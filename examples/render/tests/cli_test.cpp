@@ -21,6 +21,10 @@ TEST_CASE("command line: defaults render the default scene with bspline", "[cli]
     CHECK(cli.methods[0].name() == "bspline");
     CHECK(cli.terminator == CommandLine::Terminator::On);
     CHECK(!cli.bounces);
+    CHECK(cli.shading == ShadingMode::Paper);
+    CHECK(cli.bendReflections == CommandLine::Terminator::On);
+    CHECK(!cli.closeUp);
+    CHECK(cli.turnDegrees == 0.f);
 }
 
 TEST_CASE("command line: every flag is read", "[cli]") {
@@ -51,6 +55,16 @@ TEST_CASE("command line: every flag is read", "[cli]") {
     CHECK(parse({"--model", "cone", "--crease", "180"}).creaseDegrees == 180.f);
     CHECK(!parse({"--model", "cone"}).creaseDegrees);
     CHECK(parse({"--help"}).help);
+    CHECK(parse({"--shading", "zebra"}).shading == ShadingMode::Zebra);
+    CHECK(parse({"--shading", "normals"}).shading == ShadingMode::Normals);
+    CHECK(parse({"--shading", "paper"}).shading == ShadingMode::Paper);
+    CHECK(parse({"--no-bend-reflections"}).bendReflections == CommandLine::Terminator::Off);
+    CHECK(parse({"--bend-reflections", "both"}).bendReflections == CommandLine::Terminator::Both);
+    CHECK(parse({"--bend-reflections", "off"}).bendReflections == CommandLine::Terminator::Off);
+    const CommandLine close = parse({"--model", "ball", "--view", "close", "--turn", "-45"});
+    CHECK(close.closeUp);
+    CHECK(close.turnDegrees == -45.f);
+    CHECK(!parse({"--mesh", "m.obj", "--view", "stage"}).closeUp);
 }
 
 TEST_CASE("command line: bad flags say what is wrong", "[cli][bad input]") {
@@ -58,6 +72,12 @@ TEST_CASE("command line: bad flags say what is wrong", "[cli][bad input]") {
     CHECK_THROWS_WITH(parse({"--size", "0x10"}), Contains("1..16384"));
     CHECK_THROWS_WITH(parse({"--method", "gouraud"}), Contains("--method: unknown method 'gouraud'"));
     CHECK_THROWS_WITH(parse({"--method", "flat,phong"}), Contains("use --compare"));
+    CHECK_THROWS_WITH(parse({"--bend-reflections", "yes"}), Contains("--bend-reflections: expected off, on or both"));
+    CHECK_THROWS_WITH(parse({"--shading", "gouraud"}), Contains("--shading: expected paper, zebra or normals"));
+    CHECK_THROWS_WITH(parse({"--model", "ball", "--view", "near"}), Contains("--view: expected stage or close"));
+    CHECK_THROWS_WITH(parse({"--view", "close"}), Contains("--view: only with --mesh or --model"));
+    CHECK_THROWS_WITH(parse({"--turn", "30"}), Contains("--turn: only with --mesh or --model"));
+    CHECK_THROWS_WITH(parse({"--model", "ball", "--turn", "400"}), Contains("-360..360"));
     CHECK_THROWS_WITH(parse({"--method", "flat", "--compare", "pn"}), Contains("only one of --method and --compare"));
     CHECK_THROWS_WITH(parse({"--scene", "a", "--model", "ball"}), Contains("only one of --scene, --model and --mesh"));
     CHECK_THROWS_WITH(parse({"--model", "teapot"}), Contains("unknown model 'teapot'"));
@@ -75,7 +95,7 @@ TEST_CASE("command line: bad flags say what is wrong", "[cli][bad input]") {
 TEST_CASE("command line: --help explains every flag", "[cli]") {
     const std::string help = helpText();
     for (const char* flag : {"--scene", "--model", "--mesh", "--print-default-scene", "--method", "--compare", "--columns",
-                             "--terminator", "--bounces", "--size", "--up", "--normals", "--crease", "--samples", "--out", "--threads", "--quiet", "--help",
+                             "--terminator", "--bounces", "--shading", "--bend-reflections", "--no-bend-reflections", "--view", "--turn", "--size", "--up", "--normals", "--crease", "--samples", "--out", "--threads", "--quiet", "--help",
                              "render_s=", "peak_mb="})
         CHECK_THAT(help, Contains(flag));
 }

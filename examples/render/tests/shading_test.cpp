@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <cmath>
 
@@ -75,4 +76,40 @@ TEST_CASE("shading: no diffuse nor specular from a light behind the normal, and 
 
 TEST_CASE("shading: reflection term is Kr I_reflected", "[shading]") {
     checkNear(reflectionTerm(testMaterial(), glm::vec3(1.f, 0.5f, 2.f)), {0.3f, 0.15f, 0.6f});
+}
+
+TEST_CASE("shading: the highlight may use its own normal, the diffuse term keeps n", "[shading]") {
+    Material m;
+    m.color = glm::vec3(1.f);
+    m.diffuse = 0.5f, m.specular = 0.25f, m.shininess = 1.f;
+    const glm::vec3 up(0.f, 0.f, 1.f), tilted = glm::normalize(glm::vec3(1.f, 0.f, 1.f));
+    // Light straight above, viewer along +x: about `up` the highlight is (R.V) = 0; about the
+    // 45-degree normal, R = mirror(up, tilted) = +x = V, so (R.V) = 1.
+    const glm::vec3 v(1.f, 0.f, 0.f);
+    CHECK(lightTerm(m, glm::vec3(1.f), up, up, up, v, 1.f).x == Approx(0.5f));
+    CHECK(lightTerm(m, glm::vec3(1.f), up, tilted, up, v, 1.f).x == Approx(0.5f + 0.25f));
+    CHECK(lightTerm(m, glm::vec3(1.f), up, up, v, 1.f).x == lightTerm(m, glm::vec3(1.f), up, up, up, v, 1.f).x);
+}
+
+TEST_CASE("shading: zebra bands alternate in equal steps of elevation", "[shading][zebra]") {
+    auto at = [](float degrees) {
+        const float r = glm::radians(degrees);
+        return glm::vec3(std::cos(r), 0.f, std::sin(r));
+    };
+    // 4 bands over [-90, 90]: [-90,-45) light, [-45,0) dark, [0,45) light, [45,90] dark.
+    CHECK(zebraStripe(at(-80.f), 4) == 0.9f);
+    CHECK(zebraStripe(at(-30.f), 4) == 0.1f);
+    CHECK(zebraStripe(at(10.f), 4) == 0.9f);
+    CHECK(zebraStripe(at(60.f), 4) == 0.1f);
+    CHECK(zebraStripe(glm::vec3(0.f, 0.f, 1.f), 4) == 0.1f);   // straight up: the last band
+    CHECK(zebraStripe(glm::vec3(0.f, 0.f, -1.f), 4) == 0.9f);  // straight down: the first
+    CHECK(zebraStripe(glm::vec3(0.f, 0.f, 1.5f), 4) == 0.1f);  // rounding past 1 is clamped
+    CHECK(zebraStripe(at(44.f), 1) == 0.9f);                   // one band: all light
+}
+
+TEST_CASE("shading: false colour maps each axis to a channel", "[shading]") {
+    const glm::vec3 c = normalColour(glm::vec3(1.f, 0.f, -1.f));
+    CHECK(c.x == 1.f);
+    CHECK(c.y == 0.5f);
+    CHECK(c.z == 0.f);
 }

@@ -125,3 +125,70 @@ object icosphere material m
         CHECK(spread(smooth) > 5e-4f);
     }
 }
+
+namespace {
+
+// The Ball alone, lit and mirroring, seen from the stage's camera: grazing views at its outline.
+const char* kBallScene = R"(camera position 0 -4.4 1.4 look_at 0 0 1 fov 35
+ambient 1
+background 0.5 0.6 0.8
+bounces 1
+light position -4 -5 7 intensity 9
+material m color 0.8 0.35 0.2 ambient 0.1 diffuse 0.6 specular 0.6 shininess 40 reflect 0.5
+object ball material m translate 0 0 1
+)";
+
+}  // namespace
+
+TEST_CASE("tracer: smooth normals send grazing mirror directions below the surface, the bend lifts them", "[tracer][reflection]") {
+    const Scene scene = parseScene(kBallScene, "ball", ".");
+    const ImageOptions size{64, 64, 1, 1, ""};
+    {
+        const auto flat = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("flat"));
+        RayCounts rays;
+        Tracer(scene, flat, {1, true, true}, 1).render(size, &rays);
+        CHECK(rays.hits > 1000);
+        CHECK(rays.mirrorBelow == 0);  // about ng itself the mirror direction is always above
+        CHECK(rays.bent == 0);
+    }
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("bspline"));
+    RayCounts on, off;
+    const Image bentPicture = Tracer(scene, objects, {1, true, true}, 1).render(size, &on);
+    const Image unbentPicture = Tracer(scene, objects, {1, true, false}, 1).render(size, &off);
+    // Counted the same either way: what the normals are, not what the tracer does with them.
+    CHECK(on.mirrorBelow == off.mirrorBelow);
+    CHECK(on.bent == off.bent);
+    CHECK(on.mirrorBelow > 0);
+    CHECK(on.bent >= on.mirrorBelow);  // every one below is bent, and some just above the margin
+    // Without the bend those reflection rays are dropped; with it, every hit traces one.
+    CHECK(off.reflection + off.mirrorBelow <= on.reflection);
+    CHECK(on.reflection == on.hits);  // every camera hit reflects once, and nothing is hit again
+    int differing = 0;
+    for (std::size_t i = 0; i < bentPicture.pixels.size(); ++i)
+        differing += glm::length(bentPicture.pixels[i] - unbentPicture.pixels[i]) > 1e-3f;
+    CHECK(differing >= int(on.mirrorBelow) / 2);
+}
+
+TEST_CASE("tracer: zebra and normal shading trace no secondary rays and show the normal", "[tracer][zebra]") {
+    const Scene scene = parseScene(kBallScene, "ball", ".");
+    const auto objects = prepareObjects(scene, loadSceneMeshes(scene), parseMethod("phong"));
+    RayCounts zebraRays;
+    const Tracer zebra(scene, objects, {1, true, true, ShadingMode::Zebra}, 1);
+    const Image picture = zebra.render({32, 32, 1, 1, ""}, &zebraRays);
+    CHECK(zebraRays.shadow == 0);
+    CHECK(zebraRays.reflection == 0);
+    int light = 0, dark = 0;
+    for (const glm::vec3& p : picture.pixels) light += p.x == 0.9f, dark += p.x == 0.1f;
+    CHECK(light > 20);
+    CHECK(dark > 20);
+    // A ray straight at the ball's front (its point nearest the camera at y = -1): the normal
+    // there is about -y, in false colour (0.5, 0, 0.5) roughly.
+    const Tracer normals(scene, objects, {1, true, true, ShadingMode::Normals}, 1);
+    const glm::vec3 c = normals.intensity({{0.f, -4.f, 1.f}, {0.f, 1.f, 0.f}});
+    CHECK(c.x == Approx(0.5f).margin(0.05f));
+    CHECK(c.y == Approx(0.f).margin(0.01f));
+    CHECK(c.z == Approx(0.5f).margin(0.05f));
+    // The zebra sees the view reflected about that normal: back towards the camera, elevation 0,
+    // the first band above the horizon (light, with an even count of bands).
+    CHECK(zebra.intensity({{0.f, -4.f, 1.0f}, {0.f, 1.f, 0.f}}).x == zebraStripe(glm::vec3(0.f, -1.f, 0.f), 12));
+}
