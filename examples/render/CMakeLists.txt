@@ -121,6 +121,8 @@ if(BSNORMAL_WITH_TESTS)
                     DIFFERENT_FROM --shading zebra --method phong --mesh ${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj --up y
                     --view close --size 64x48 CHECKS -DMIN_COLOURS=3)
     bsn_render_test(normals "--shading;normals;--size;64x48" DIFFERENT_FROM --size 64x48)
+    bsn_render_test(turn "--mesh;${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj;--up;y;--turn;30;--size;64x48"
+                    DIFFERENT_FROM --mesh ${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj --up y --size 64x48)
     # The bend of the mirror directions, on the grazing scene: on against off differs in 0.011 of
     # the pixels by 1.03 on average (measured), hence the thresholds 0.005 and 0.3; --bend-reflections
     # both renders each method twice.
