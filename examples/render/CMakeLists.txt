@@ -24,6 +24,7 @@ add_library(bsn_render_core STATIC
     shading.cpp
     progress.cpp
     tracer.cpp
+    terminator_band.cpp
     font.cpp
     image.cpp
     peak_memory.cpp
@@ -41,6 +42,12 @@ endif()
 
 add_executable(bsn-render main.cpp)
 target_link_libraries(bsn-render PRIVATE bsn_render_core)
+# The shadow terminator, measured against references (docs/render.md); not installed.
+add_executable(bsn-terminator terminator.cpp)
+target_link_libraries(bsn-terminator PRIVATE bsn_render_core)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(bsn-terminator PRIVATE ${BSNORMAL_WARNINGS})
+endif()
 # Installed beside a shared libbsnormal, it finds it in the prefix's library folder.
 set_target_properties(bsn-render PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(BSNORMAL_INSTALL)
@@ -60,7 +67,8 @@ if(BSNORMAL_WITH_TESTS)
         tests/tracer_test.cpp
         tests/cli_test.cpp
         tests/seams_test.cpp
-        tests/scene_mesh_test.cpp)
+        tests/scene_mesh_test.cpp
+        tests/terminator_band_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
     catch_discover_tests(bsn_render_tests TEST_PREFIX "render." EXTRA_ARGS -w NoTests)
@@ -158,4 +166,9 @@ if(BSNORMAL_WITH_TESTS)
                     CHECKS "-DEXPECT_ERROR=bad.obj:4: vertex index 9 in face is out of range")
     bsn_render_test(missing_mesh_file "--mesh;no-such-mesh.obj" CHECKS "-DEXPECT_ERROR=no-such-mesh.obj")
     bsn_render_test(bad_flag "--method;gouraud" CHECKS "-DEXPECT_ERROR=unknown method 'gouraud'")
+    # bsn-terminator runs and prints a line per model, method and offset (2 x 6 x 2).
+    add_test(NAME render.bsn-terminator.runs
+             COMMAND bsn-terminator --size 48x36 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/terminator-smoke)
+    set_tests_properties(render.bsn-terminator.runs PROPERTIES
+        PASS_REGULAR_EXPRESSION "model=monkey method=subdiv:2 offset=on band_pixels=[1-9][0-9]* mean_error=[0-9.]+ largest_error=[0-9.]+.*wrote")
 endif()

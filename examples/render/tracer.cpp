@@ -176,6 +176,28 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
     return result;
 }
 
+SurfaceHit Tracer::firstHit(const Ray& ray) const {
+    RTCRayHit rayHit;
+    setRay(rayHit.ray, ray.origin, ray.direction, kInfinity);
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(rtcScene_, &context, &rayHit);
+    SurfaceHit hit;
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    const TraceObject& object = objects_[rayHit.hit.geomID];
+    const glm::vec2 uv(rayHit.hit.u, rayHit.hit.v);
+    const glm::uvec3 corners = object.mesh.triangles[rayHit.hit.primID];
+    const glm::vec3 &p0 = object.mesh.positions[corners[0]], &p1 = object.mesh.positions[corners[1]],
+                    &p2 = object.mesh.positions[corners[2]];
+    hit.object = int(rayHit.hit.geomID);
+    hit.point = (1.f - uv.x - uv.y) * p0 + uv.x * p1 + uv.y * p2;
+    hit.shadingNormal = object.field.evaluateNormal(rayHit.hit.primID, uv);
+    if (glm::dot(glm::cross(p1 - p0, p2 - p0), ray.direction) > 0.f) hit.shadingNormal = -hit.shadingNormal;
+    return hit;
+}
+
 Image Tracer::render(const ImageOptions& options, RayCounts* rays) const {
     const PinholeCamera camera(scene_.camera, options.width, options.height);
     Image image(options.width, options.height);

@@ -52,6 +52,13 @@ struct RayCounts {
     }
 };
 
+/// What a camera ray sees first, for measurements beside the picture (bsn-terminator).
+struct SurfaceHit {
+    int object = -1;              ///< index into the objects; -1: nothing hit
+    glm::vec3 point{0.f};         ///< on the flat triangle, from the barycentrics
+    glm::vec3 shadingNormal{0.f}; ///< the field's, flipped with the triangle towards the ray
+};
+
 class Tracer {
 public:
     /// Builds Embree's BVH over `objects` (one triangle geometry each, geomID = index). `objects`
@@ -64,6 +71,9 @@ public:
     /// The intensity arriving along `ray` (seen from its origin); `depth` reflections so far.
     /// The secondary rays it traces are added to `rays` when given.
     glm::vec3 intensity(const Ray& ray, int depth = 0, RayCounts* rays = nullptr) const;
+
+    /// The first surface along `ray`, as intensity() shades it.
+    SurfaceHit firstHit(const Ray& ray) const;
 
     /// Renders the scene's camera view, tile by tile on `options.threads` threads; the rays it
     /// traced are added to `rays` when given.
