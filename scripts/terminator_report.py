@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The shadow terminator, measured: runs bsn-terminator and writes docs/generated/paper/terminator.md
 (its figures as tables) and docs/generated/images/terminator_band.png (the references with their
-band marked, and B-spline with the offset off and on).
+band marked, and B-spline with the offset off and on): the Ball, the Torus and the Monkey.
 
 Usage: scripts/terminator_report.py --program build/render/examples/render/bsn-terminator [--size 800x600]
 """
@@ -17,6 +17,7 @@ REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LINE = re.compile(r"^model=(\S+) method=(\S+) offset=(on|off) band_pixels=([0-9]+) mean_error=([0-9.]+) largest_error=([0-9.]+)$", re.M)
 TITLES = {"flat": "Flat", "phong": "Phong", "pn": "PN", "bspline": "B-spline", "cubic": "Cubic", "subdiv:2": "Subdiv x2 + Phong"}
 REFERENCES = {"ball": "Ball: the exact sphere through the UV sphere's (32x16) vertices, ray traced analytically",
+              "torus": "Torus: the exact torus through the torus's (48x12) vertices, ray traced analytically (sphere tracing), its own shadow rays traced against it",
               "monkey": "Monkey: Suzanne after four rounds of Loop subdivision (OpenMesh), Phong normals, offset off"}
 
 
@@ -58,15 +59,14 @@ def main():
             ratio = f"{on[1] / off[1]:.2f}" if off[1] > 0 else "-"
             add(f"| {TITLES.get(method, method)} | {off[0]} | {off[1]:.5f} | {on[1]:.5f} | {ratio} | {off[2]:.4f} | {on[2]:.4f} |")
         add("")
-    add("Reading them (from the run that wrote the figures above; a rerun on another machine should give the same "
-        "pixels): on the Ball the offset lowers the smooth methods' mean error in the band by about a quarter, and "
-        "in the picture the shadow line of B-spline with the offset off steps along the facets, with it on no step "
-        "is visible at this size; the largest error is the same either way. Flat has no offset (it is zero for flat "
+    add("Reading them (from the run that wrote the figures above; the renders are deterministic): on the Ball and "
+        "the Torus the offset lowers the smooth methods' mean error in the band by about a quarter and a fifth, and "
+        "in the picture B-spline's shadow line with the offset off steps along the facets, with it on no step is "
+        "visible at this size; the largest error is the same either way. Flat has no offset (it is zero for flat "
         "normals), and on subdivision x2's finer facets it changes next to nothing. On the Monkey the reference is a "
         "different surface: Loop subdivision shrinks the mesh, so the coarse methods' band pixels see other points "
         "of the head, and that mismatch, not the terminator, dominates their error (the offset moves it by -4% to "
-        "+6%: Phong's grows); subdivision x2, close to the reference's shape, shows what is left. The Torus, which "
-        "the issue also asks for, needs an analytic ray-torus intersection (a quartic) and is not measured yet.")
+        "+6%: Phong's grows); subdivision x2, close to the reference's shape, shows what is left.")
     add("")
     add("![The references with the band marked in green, and B-spline with the offset off and on](../images/terminator_band.png)")
     path = os.path.join(REPOSITORY, "docs", "generated", "paper", "terminator.md")

@@ -19,6 +19,34 @@ std::optional<float> raySphere(const glm::vec3& origin, const glm::vec3& directi
     return float(t);
 }
 
+std::optional<float> rayTorus(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& centre, float major,
+                              float minor) {
+    const glm::dvec3 o = glm::dvec3(origin) - glm::dvec3(centre), d(direction);
+    auto distance = [&](double t) {
+        const glm::dvec3 p = o + t * d;
+        return std::hypot(std::hypot(p.x, p.y) - double(major), p.z) - double(minor);
+    };
+    // Start where the ray enters the torus's bounding sphere (or at the origin inside it).
+    const double bound = double(major) + double(minor);
+    const double b = glm::dot(o, d), c = glm::dot(o, o) - bound * bound;
+    if (c > 0.0 && (b >= 0.0 || b * b - c < 0.0)) return std::nullopt;
+    double t = c > 0.0 ? -b - std::sqrt(b * b - c) : 0.0;
+    const double end = -b + std::sqrt(std::max(0.0, b * b - c));
+    for (int step = 0; step < 4096 && t <= end; ++step) {
+        const double dist = distance(t);
+        if (dist < 1e-6) return float(t);
+        t += dist;
+    }
+    return std::nullopt;
+}
+
+glm::vec3 torusNormal(const glm::vec3& p, const glm::vec3& centre, float major) {
+    const glm::dvec3 q = glm::dvec3(p) - glm::dvec3(centre);
+    const double radial = std::hypot(q.x, q.y);
+    const glm::dvec3 ring = radial > 0.0 ? glm::dvec3(q.x, q.y, 0.0) * (double(major) / radial) : glm::dvec3(double(major), 0.0, 0.0);
+    return glm::vec3(glm::normalize(q - ring));
+}
+
 BandError bandError(std::span<const glm::vec3> picture, std::span<const glm::vec3> reference,
                     std::span<const std::uint8_t> band) {
     BandError e;

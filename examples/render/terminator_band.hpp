@@ -19,6 +19,15 @@ inline bool inTerminatorBand(float cosine) { return cosine > 0.f && cosine <= kB
 /// the sphere (nothing when it misses, or starts inside or past it).
 std::optional<float> raySphere(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& centre, float radius);
 
+/// The same for the torus around the z axis through `centre`, with radii `major` > `minor` > 0:
+/// sphere tracing with the torus's exact distance function (it never steps past the surface),
+/// to within 1e-6 of the surface; nothing when the ray misses it within 4096 steps.
+std::optional<float> rayTorus(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& centre, float major,
+                              float minor);
+
+/// The torus's outward unit normal at a point `p` on it (the same torus as rayTorus).
+glm::vec3 torusNormal(const glm::vec3& p, const glm::vec3& centre, float major);
+
 /// |picture - reference| over the pixels where `band` is non-zero: each pixel's intensity clipped
 /// to [0, 1] as the PNG writes it, the channels averaged.
 struct BandError {

@@ -33,6 +33,28 @@ TEST_CASE("terminator band: a ray enters the sphere at its nearest crossing and 
     CHECK(*grazing == Approx(5.f));
 }
 
+TEST_CASE("terminator band: rays meet the torus where its tube is and pass through its hole", "[terminator]") {
+    const glm::vec3 centre(0.f, 0.f, 1.f);
+    // Along the x axis from -5: the tube's outer side at x = -(2 + 0.5).
+    const std::optional<float> outer = rayTorus({-5.f, 0.f, 1.f}, {1.f, 0.f, 0.f}, centre, 2.f, 0.5f);
+    REQUIRE(outer);
+    CHECK(*outer == Approx(2.5f).margin(1e-4));
+    // Straight down through the hole: a miss; down onto the tube's top at x = 2: z = 1.5.
+    CHECK(!rayTorus({0.f, 0.f, 5.f}, {0.f, 0.f, -1.f}, centre, 2.f, 0.5f));
+    const std::optional<float> top = rayTorus({2.f, 0.f, 5.f}, {0.f, 0.f, -1.f}, centre, 2.f, 0.5f);
+    REQUIRE(top);
+    CHECK(*top == Approx(3.5f).margin(1e-4));
+    CHECK(!rayTorus({-5.f, 0.f, 3.f}, {1.f, 0.f, 0.f}, centre, 2.f, 0.5f));  // above it
+    // From inside the hole outwards: the inner side of the tube at x = 1.5.
+    const std::optional<float> inner = rayTorus({0.f, 0.f, 1.f}, {1.f, 0.f, 0.f}, centre, 2.f, 0.5f);
+    REQUIRE(inner);
+    CHECK(*inner == Approx(1.5f).margin(1e-4));
+    // Normals: outward on the outer side, up on the top, inward (towards the axis) on the inner side.
+    CHECK(glm::length(torusNormal({2.5f, 0.f, 1.f}, centre, 2.f) - glm::vec3(1.f, 0.f, 0.f)) < 1e-5f);
+    CHECK(glm::length(torusNormal({0.f, 2.f, 1.5f}, centre, 2.f) - glm::vec3(0.f, 0.f, 1.f)) < 1e-5f);
+    CHECK(glm::length(torusNormal({1.5f, 0.f, 1.f}, centre, 2.f) - glm::vec3(-1.f, 0.f, 0.f)) < 1e-5f);
+}
+
 TEST_CASE("terminator band: the error is averaged over band pixels only and clipped as the PNG is", "[terminator]") {
     const std::vector<glm::vec3> picture{glm::vec3(0.5f), glm::vec3(2.f), glm::vec3(0.f), glm::vec3(0.9f, 0.6f, 0.3f)};
     const std::vector<glm::vec3> reference{glm::vec3(0.4f), glm::vec3(0.8f), glm::vec3(1.f), glm::vec3(0.f)};
