@@ -1,6 +1,7 @@
 // Builds a field through the package's target and checks one normal: the library links, its
 // headers are found, glm comes along as its public dependency, and every exported entry point
-// (build, evaluation, the loader, the exception type) is reachable from a shared library too.
+// (build, evaluation, the loader, the exception type, the reflection bend) is reachable from a
+// shared library too.
 #include <bsnormal/bsnormal.hpp>
 
 #include <cmath>
@@ -29,7 +30,12 @@ int main() {
     const bsnormal::Hit hit{0, {0.25f, 0.25f}};
     field.evaluateNormals({&hit, 1}, batch);
     const bool sameBits = batch[0] == n;
-    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f && sameBits && bsnormal::toString(field.method()) == "BSpline"
+    // A normal tilted 40 degrees away from a viewer 80 degrees from the geometric normal reflects
+    // below the surface, so it is bent; the threshold is then positive.
+    const glm::vec3 up(0, 0, 1), tilted(0.6427876f, 0, 0.7660444f), viewer(-0.9848078f, 0, 0.1736482f);
+    const bool bends = bsnormal::ensureValidReflection(tilted, up, viewer) != tilted &&
+                       bsnormal::reflectionThreshold(up, viewer) > 0.f;
+    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f && sameBits && bends && bsnormal::toString(field.method()) == "BSpline"
                ? 0
                : 1;
 }
