@@ -24,6 +24,7 @@ add_library(bsn_render_core STATIC
     shading.cpp
     progress.cpp
     tracer.cpp
+    terminator_band.cpp
     font.cpp
     image.cpp
     peak_memory.cpp
@@ -41,6 +42,12 @@ endif()
 
 add_executable(bsn-render main.cpp)
 target_link_libraries(bsn-render PRIVATE bsn_render_core)
+# The shadow terminator, measured against references (docs/render.md); not installed.
+add_executable(bsn-terminator terminator.cpp)
+target_link_libraries(bsn-terminator PRIVATE bsn_render_core)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(bsn-terminator PRIVATE ${BSNORMAL_WARNINGS})
+endif()
 # Installed beside a shared libbsnormal, it finds it in the prefix's library folder.
 set_target_properties(bsn-render PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(BSNORMAL_INSTALL)
@@ -60,7 +67,8 @@ if(BSNORMAL_WITH_TESTS)
         tests/tracer_test.cpp
         tests/cli_test.cpp
         tests/seams_test.cpp
-        tests/scene_mesh_test.cpp)
+        tests/scene_mesh_test.cpp
+        tests/terminator_band_test.cpp)
     target_include_directories(bsn_render_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
     target_link_libraries(bsn_render_tests PRIVATE bsn_render_core Catch2::Catch2)
     catch_discover_tests(bsn_render_tests TEST_PREFIX "render." EXTRA_ARGS -w NoTests)
@@ -110,6 +118,29 @@ if(BSNORMAL_WITH_TESTS)
                     CHECKS -DMIN_DIFFERING=0.03 -DMIN_MEAN_DIFF=0.1)
     bsn_render_test(compare "--compare;flat,bspline;--terminator;both;--columns;2;--size;64x48;--model;icosphere"
                     CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
+    # The diagnostic shadings and the close-up: pictures with content, unlike the paper's lighting
+    # of the same view. A zebra picture at one sample a pixel has exactly three colours (a light
+    # band, a dark band, the background; measured 3), hence MIN_COLOURS 3. Zebra B-spline against
+    # Phong on the Monkey's close-up: measured 0.27 of the pixels differing, by 55 on average.
+    bsn_render_test(zebra_close_up "--shading;zebra;--model;ball;--view;close;--size;64x48"
+                    DIFFERENT_FROM --model ball --view close --size 64x48 CHECKS -DMIN_COLOURS=3)
+    bsn_render_test(zebra_bspline_unlike_phong
+                    "--shading;zebra;--method;bspline;--mesh;${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj;--up;y;--view;close;--size;64x48"
+                    DIFFERENT_FROM --shading zebra --method phong --mesh ${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj --up y
+                    --view close --size 64x48 CHECKS -DMIN_COLOURS=3)
+    bsn_render_test(normals "--shading;normals;--size;64x48" DIFFERENT_FROM --size 64x48)
+    bsn_render_test(turn "--mesh;${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj;--up;y;--turn;30;--size;64x48"
+                    DIFFERENT_FROM --mesh ${CMAKE_CURRENT_SOURCE_DIR}/models/suzanne.obj --up y --size 64x48)
+    # The bend of the mirror directions, on the grazing scene: on against off differs in 0.011 of
+    # the pixels by 1.03 on average (measured), hence the thresholds 0.005 and 0.3; --bend-reflections
+    # both renders each method twice.
+    bsn_render_test(bend_reflections "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene;--method;bspline;--size;64x48"
+                    DIFFERENT_FROM --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene --method bspline --no-bend-reflections
+                    --size 64x48 CHECKS -DMIN_DIFFERING=0.005 -DMIN_MEAN_DIFF=0.3)
+    bsn_render_test(bend_reflections_both
+                    "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/grazing.scene;--compare;phong,bspline;--bend-reflections;both;--columns;2;--size;64x48"
+                    CHECKS -DEXPECT_PICTURES=4 -DEXPECT_WIDTH=130 -DEXPECT_HEIGHT=98)
+    bsn_render_test(bad_shading "--shading;gouraud" CHECKS "-DEXPECT_ERROR=--shading: expected paper, zebra or normals")
     bsn_render_test(example_scene "--scene;${CMAKE_CURRENT_SOURCE_DIR}/scenes/example.scene;--size;64x48")
     # Mesh files: real ones from the repository's test meshes (y-up, per-corner normals, open),
     # with each of their options.
@@ -135,4 +166,9 @@ if(BSNORMAL_WITH_TESTS)
                     CHECKS "-DEXPECT_ERROR=bad.obj:4: vertex index 9 in face is out of range")
     bsn_render_test(missing_mesh_file "--mesh;no-such-mesh.obj" CHECKS "-DEXPECT_ERROR=no-such-mesh.obj")
     bsn_render_test(bad_flag "--method;gouraud" CHECKS "-DEXPECT_ERROR=unknown method 'gouraud'")
+    # bsn-terminator runs and prints a line per model, method and offset (2 x 6 x 2).
+    add_test(NAME render.bsn-terminator.runs
+             COMMAND bsn-terminator --size 48x36 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/terminator-smoke)
+    set_tests_properties(render.bsn-terminator.runs PROPERTIES
+        PASS_REGULAR_EXPRESSION "model=monkey method=subdiv:2 offset=on band_pixels=[1-9][0-9]* mean_error=[0-9.]+ largest_error=[0-9.]+.*wrote")
 endif()

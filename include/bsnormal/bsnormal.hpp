@@ -7,3 +7,4 @@
 #include <bsnormal/normal_field.hpp>
 #include <bsnormal/texture_derivatives.hpp>
 #include <bsnormal/options.hpp>
+#include <bsnormal/reflection.hpp>
