@@ -33,7 +33,8 @@ all_parts=(-DBSNORMAL_BUILD_TESTS=ON -DBSNORMAL_BUILD_BENCHMARKS=ON -DBSNORMAL_B
            -DBSNORMAL_BUILD_EXAMPLES=ON -DBSNORMAL_WARNINGS_AS_ERRORS=ON)
 
 # Every Catch2 test case defined in the sources is one CTest entry (each runs with -w NoTests, so
-# an entry that matches no case fails); the others are the package tests and the bsn-render and bsn-terminator smoke tests.
+# an entry that matches no case fails); the others are the package tests and the smoke tests of
+# bsn-render and bsn-terminator.
 check_test_count() {
     local defined registered
     defined=$(cd "$root" && grep -rhE '^\s*TEST_CASE\(' tests tools/tests examples/render/tests | wc -l)
