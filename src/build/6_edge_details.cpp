@@ -297,12 +297,17 @@ std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
     std::vector<EdgeDetail> details(triangles.size() * 3);
     for (std::uint32_t c = 0; c < details.size(); ++c) {
         if (geometry.degenerate(c / 3)) continue;  // its corners are flat fans: no detail
-        // Both faces of a smooth edge must compute bit-identical curves: work in one canonical
-        // direction, and on the same fans copy what the edge's first half-edge computed.
+        // Both faces of a joined edge must compute bit-identical curves: work in one canonical
+        // direction, and copy what the edge's first half-edge computed wherever the two faces
+        // store the same vertex normals at both ends, whether or not they are the same fans
+        // (two fans can end with one normal: corners the fold rule detaches onto coplanar
+        // faces, a supplied normal on both sides of a crease). Comparing fans only left such
+        // edges with two curves from two neighbourhoods: gaps of up to a degree.
         const auto [vi, vj, fi, fj, forward] = canonicalEdge(c, triangles, fans);
         if (const std::uint32_t h = firstHalfEdge[c]; h < c && !geometry.degenerate(h / 3)) {
             const CanonicalEdge first = canonicalEdge(h, triangles, fans);
-            if (first.fi == fi && first.fj == fj) {
+            const auto stored = [&](std::uint32_t fan) { return glm::vec3(fans.normal[fan]); };
+            if ((first.fi == fi || stored(first.fi) == stored(fi)) && (first.fj == fj || stored(first.fj) == stored(fj))) {
                 details[c].mid = details[h].mid;
                 details[c].skew = first.forward == forward ? details[h].skew : -details[h].skew;
                 continue;

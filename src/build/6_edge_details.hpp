@@ -25,8 +25,9 @@ struct EdgeDetail {
 /// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
 /// `normalsFromPositions`: the fans' normals were computed from the positions, so positions may
 /// correct them (the midpoint pull); supplied normals are reproduced as given. `firstHalfEdge`
-/// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two fans gets
-/// that one's detail, with the skew's sign for its direction, instead of computing it again.
+/// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two vertex
+/// normals (as stored, in float) gets that one's detail, with the skew's sign for its direction,
+/// instead of computing it again: the faces of every joined edge agree along it.
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,

@@ -176,3 +176,37 @@ TEST_CASE("Folds: spot_2000 face 1517 (data/realasset/README.md): no jump at the
         CHECK(double(c.joinedEdges) >= 0.99 * double(c.consistentEdges));
     }
 }
+
+TEST_CASE("Folds: corners detached onto coplanar faces keep the joined edge between them continuous "
+          "(fuzz_build_field, fuzz/corpus/fuzz_build_field/bspline-continuity-gap.bin)",
+          "[folds][properties]") {
+    // The fuzzer's input decoded: coordinates are int8 times 2^-15; faces 0 and 2 are degenerate.
+    // Faces 1 and 3 lie in the plane x = z, and vertex 3's supplied normal (4, -1, 0) is below
+    // both: each of their corners there detaches with its face's normal, two fans with one normal,
+    // so that the edge 0-3 is joined. Method::BSpline computed its detail once per fan pair, here
+    // twice from two neighbourhoods: 1.08 degrees apart at t = 1/8.
+    const auto at = [](float x, float y, float z) { return glm::vec3(std::ldexp(x, -15), std::ldexp(y, -15), std::ldexp(z, -15)); };
+    Mesh fuzzed;
+    fuzzed.positions = {at(1, 1, 1), at(-1, 44, -1), at(1, -1, 1), at(-1, 19, -1)};
+    fuzzed.triangles = {{0, 1, 1}, {2, 0, 3}, {1, 0, 0}, {1, 3, 0}};
+    fuzzed.normals = {{1, 2, 69}, {-1, 2, 1}, {1, 2, 3}, {4, -1, 0}};
+    Mesh pair = fuzzed;  // the two faces alone
+    pair.triangles = {fuzzed.triangles[1], fuzzed.triangles[3]};
+    for (const bool alone : {false, true}) {
+        const Mesh& mesh = alone ? pair : fuzzed;
+        const std::uint32_t f1 = alone ? 0 : 1, f3 = alone ? 1 : 3;
+        INFO((alone ? "faces 1 and 3 alone" : "the fuzzer's mesh"));
+        for (const Method method : kSmoothMethods)
+            for (const VertexWeighting weighting : {VertexWeighting::Uniform, VertexWeighting::Angle}) {
+                INFO(toString(method) << ", " << toString(weighting));
+                const NormalField field = NormalField::build(mesh.view(), {method, weighting, 180.0f});
+                // Vertex 3 is corner 2 of face 1 and corner 1 of face 3: both the face normal.
+                REQUIRE(field.vertexNormal(f1, 2) == field.vertexNormal(f3, 1));
+                CHECK(degreesBetween(field.vertexNormal(f1, 2), test::faceNormal(mesh, f1)) <= 1e-5);
+                const Checked c = check(field, mesh);
+                CHECK(c.joinedEdges == 1);
+                CHECK(c.atCorner <= 1e-4);
+                CHECK(c.jump <= 1e-4);
+            }
+    }
+}

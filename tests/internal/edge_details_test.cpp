@@ -161,8 +161,10 @@ TEST_CASE("Edge detail: the two faces of an edge store bit-identical curves", "[
 
 TEST_CASE("Edge detail: computed once per edge, it is what each face would compute for itself", "[stencils]") {
     // With creases (the cone's rim at 60 degrees) the two sides of a hard edge have different
-    // fans and compute their own details; smooth edges are shared. Both must equal the details
-    // computed independently per half-edge, bit for bit.
+    // fans and compute their own details, unless both faces store the same normals at both ends
+    // (here where the perturbation below repeats, every 35 fans): joined, they take the first
+    // half-edge's. Smooth edges are shared. Each must equal a detail computed independently per
+    // half-edge, bit for bit: its own, or the first half-edge's with the skew for its direction.
     for (const auto& [surface, creaseDegrees] : {std::pair{suite::cone(32), 60.0}, std::pair{suite::torus(24, 8), 180.0}}) {
         INFO(surface.name);
         const EdgeTopology topology = buildEdgeTopology(surface.mesh.triangles, surface.mesh.positions.size());
@@ -176,12 +178,24 @@ TEST_CASE("Edge detail: computed once per edge, it is what each face would compu
         const std::vector<std::uint32_t> none(first.size(), kNone);
         const auto shared = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, first, true);
         const auto alone = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, none, true);
-        std::size_t differing = 0, copied = 0;
-        for (std::size_t c = 0; c < shared.size(); ++c) {
-            differing += shared[c].mid != alone[c].mid || shared[c].skew != alone[c].skew;
-            copied += first[c] < c;
+        const auto stored = [&](std::uint32_t corner) { return glm::vec3(fans.normal[fans.fanOfCorner[corner]]); };
+        std::size_t differing = 0, copied = 0, joinedAcrossFans = 0;
+        for (std::uint32_t c = 0; c < shared.size(); ++c) {
+            const std::uint32_t h = first[c];
+            bool joined = false, same = true;
+            if (h < c) {
+                same = vertexAt(surface.mesh.triangles, h) == vertexAt(surface.mesh.triangles, c);
+                const std::uint32_t hStart = same ? h : nextCorner(h), hEnd = same ? nextCorner(h) : h;
+                joined = stored(c) == stored(hStart) && stored(nextCorner(c)) == stored(hEnd);
+                joinedAcrossFans += joined && (fans.fanOfCorner[c] != fans.fanOfCorner[hStart] ||
+                                               fans.fanOfCorner[nextCorner(c)] != fans.fanOfCorner[hEnd]);
+            }
+            const EdgeDetail expected = joined ? EdgeDetail{alone[h].mid, same ? alone[h].skew : -alone[h].skew} : alone[c];
+            differing += shared[c].mid != expected.mid || shared[c].skew != expected.skew;
+            copied += joined;
         }
         CHECK(differing == 0);
         CHECK(copied > 0);
+        if (creaseDegrees < 180.0) CHECK(joinedAcrossFans > 0);  // the case the rule is for is present
     }
 }
