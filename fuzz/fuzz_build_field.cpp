@@ -42,10 +42,14 @@
 //   the tolerance is scale-free. Points along an edge are only those seven; corners are covered by
 //   interpolation above.
 //
+// With seams joined (Options::seams, from two flag bits), the edges checked are those of the
+// joined topology (src/build/2_topology.hpp), seams included.
+//
 // Layout: [method] [weighting] [flags] [crease] [vertex count] [triangle count] [scale exponent]
 // [crease as a float, if flagged] then the coordinates, the indices, the normals (if flagged), then hits of 4 bytes each
 // (face, u, v, nudge). Missing bytes read as 0.
 
+#include "build/2_topology.hpp"
 #include "build/pipeline.hpp"
 #include "eval/records.hpp"
 #include "metrics.hpp"
@@ -92,6 +96,8 @@ enum Flags : std::uint8_t {
     kRawCrease = 2,     // the crease angle as a raw float (NaN, negative, huge); else a byte
     kRawFloats = 4,     // coordinates as raw float bits; else small integers times 2^exponent
     kRawIndices = 8,    // indices as raw 32-bit values; else a byte modulo (vertex count + 1)
+    kJoinAll = 16,      // Options::seams = SamePositions (with kJoinNone too: an invalid value)
+    kJoinNone = 32,     // Options::seams = None; neither: the default
 };
 
 [[noreturn]] void broken(const char* what, std::uint32_t face, glm::vec2 at, glm::vec3 n) {
@@ -277,6 +283,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t triangleCount = in.take<std::uint8_t>() % 129;
     const int exponent = int(in.take<std::uint8_t>() % 64) - 32 - 7;  // int8 * 2^-39 ... 2^24: tiny to large
     options.creaseAngleDegrees = (flags & kRawCrease) ? in.take<float>() : 180.0f * float(crease) / 255.0f;
+    if (flags & (kJoinAll | kJoinNone))
+        options.seams = (flags & kJoinNone) ? ((flags & kJoinAll) ? static_cast<SeamJoining>(3) : SeamJoining::None)
+                                            : SeamJoining::SamePositions;
 
     std::vector<glm::vec3> positions(vertexCount), normals;
     for (glm::vec3& p : positions)
@@ -362,6 +371,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             broken("shadowRayOrigin is below the face", h.face, h.barycentric, origin);
     }
 
-    checkContinuity(field, MeshView{positions, triangles, normals}, options);
+    // Continuity over the edges of the topology the field sees: with seams joined, the caller's
+    // triangles with the seams' copies renamed (the same faces and corners), which also makes the
+    // second build's vertex normals a check that joining is idempotent.
+    const bool join = options.seams == SeamJoining::SamePositions ||
+                      (options.seams == SeamJoining::SameNormals && !normals.empty());
+    std::vector<glm::uvec3> joined = join ? detail::joinSeams(positions, triangles, normals) : std::vector<glm::uvec3>{};
+    if (joined.empty()) joined = triangles;
+    checkContinuity(field, MeshView{positions, joined, normals}, options);
     return 0;
 }

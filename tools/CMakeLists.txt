@@ -33,6 +33,12 @@ if(BSNORMAL_WITH_TOOLS)
     add_executable(bsn-realasset realasset/main.cpp)
     target_link_libraries(bsn-realasset PRIVATE bsnormal_suite bsnormal::bsnormal)
 
+    # What Options::seams changes on meshes with seams (docs/method.md, section 2, "Seams"):
+    # it compares with the library's own seam topology (src/build/2_topology.hpp), so the objects.
+    add_executable(bsn-seams seams/main.cpp)
+    target_include_directories(bsn-seams PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(bsn-seams PRIVATE bsnormal_suite bsnormal_objects)
+
     # The prototypes on the real assets (docs/prototypes.md, scripts/report-prototypes.sh).
     add_executable(bsn-prototypes prototypes/main.cpp)
     target_link_libraries(bsn-prototypes PRIVATE bsnormal_prototypes bsnormal_suite bsnormal::bsnormal)

@@ -31,6 +31,20 @@ enum class VertexWeighting : std::uint8_t {
     Angle,    ///< weighted by the face's corner angle at the vertex (Thurmer and Wuthrich 1998)
 };
 
+/// Which split vertices the field joins (Options::seams). Two vertices are joined where two
+/// faces have an edge whose two ends are at bit-identical positions (-0 = +0), and, with supplied
+/// normals, have bit-identical normals too (different normals make a hard edge); through chains of
+/// such edges. Coincident vertices that share no such edge (the corners of an eye, two bodies
+/// touching at a point) always stay apart. A joined edge is then smoothed or kept hard by the
+/// crease angle, as if the arrays had one vertex there.
+enum class SeamJoining : std::uint8_t {
+    None,         ///< the arrays' own topology: every split is a boundary
+    SameNormals,  ///< with supplied normals only, where they agree: a seam, never a hard edge
+    /// With computed normals too: every split along coincident edges, including one made on
+    /// purpose to keep a point or an edge hard (a cone's apex with a vertex per side face)
+    SamePositions,
+};
+
 struct Options {
     Method method = Method::BSpline;
     /// Default chosen by measurement: docs/generated/results.md, "Choice of the default weighting".
@@ -39,6 +53,12 @@ struct Options {
     /// hard: the faces on either side get separate vertex normals and nothing is smoothed across
     /// it. In [0, 180]; 180 keeps every manifold, consistently wound edge smooth.
     float creaseAngleDegrees = 180.0f;
+    /// Which vertices that the arrays split at one position (texture or material seams) the
+    /// field joins for its smoothness (docs/method.md, section 2, "Seams"). The caller's indices
+    /// are kept: faces, corners and vertexNormal(face, corner) are per the caller's triangles.
+    /// Default chosen by measurement (docs/method.md): joins texture seams of supplied normals,
+    /// never a deliberate split of computed ones.
+    SeamJoining seams = SeamJoining::SameNormals;
 };
 
 /// One shading query for NormalField::evaluateNormals: the same arguments as evaluateNormal.
@@ -56,6 +76,16 @@ constexpr std::string_view toString(Method method) noexcept {
     case Method::BSpline: return "BSpline";
     case Method::PN: return "PN";
     case Method::Cubic: return "Cubic";
+    }
+    return "?";
+}
+
+/// The enumerator's name as written in C++ ("None", "SameNormals", "SamePositions"); "?" outside it.
+constexpr std::string_view toString(SeamJoining seams) noexcept {
+    switch (seams) {
+    case SeamJoining::None: return "None";
+    case SeamJoining::SameNormals: return "SameNormals";
+    case SeamJoining::SamePositions: return "SamePositions";
     }
     return "?";
 }

@@ -35,6 +35,9 @@ void validate(const MeshView& mesh, const Options& options) {
         options.weighting != VertexWeighting::Angle)
         fail("Options::weighting has no valid value (" +
              std::to_string(static_cast<int>(options.weighting)) + ")");
+    if (options.seams != SeamJoining::None && options.seams != SeamJoining::SameNormals &&
+        options.seams != SeamJoining::SamePositions)
+        fail("Options::seams has no valid value (" + std::to_string(static_cast<int>(options.seams)) + ")");
     // Written so that NaN fails too.
     if (!(options.creaseAngleDegrees >= 0.0f && options.creaseAngleDegrees <= 180.0f))
         fail("Options::creaseAngleDegrees must be in [0, 180], got " +

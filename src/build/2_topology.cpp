@@ -1,6 +1,11 @@
 #include "build/2_topology.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <numeric>
+#include <tuple>
+#include <utility>
 
 namespace bsnormal::detail {
 namespace {
@@ -60,6 +65,89 @@ std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology) {
         for (std::uint32_t h : halfEdges) first[h] = halfEdges.front();  // sorted: the front is lowest
     }
     return first;
+}
+
+namespace {
+
+// A vertex's position (and supplied normal) as bits, with -0 read as +0: equal keys are the
+// coincident vertices a seam may join. Validation has excluded NaN.
+using VertexKey = std::array<std::uint32_t, 6>;
+
+VertexKey vertexKey(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals, std::uint32_t v) {
+    VertexKey key{};
+    for (int i = 0; i < 3; ++i) {
+        key[std::size_t(i)] = std::bit_cast<std::uint32_t>(positions[v][i] + 0.0f);
+        if (!normals.empty()) key[std::size_t(3 + i)] = std::bit_cast<std::uint32_t>(normals[v][i] + 0.0f);
+    }
+    return key;
+}
+
+}  // namespace
+
+std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                                  std::span<const glm::vec3> normals) {
+    const auto vertexCount = static_cast<std::uint32_t>(positions.size());
+    // Per vertex, the lowest-numbered vertex with its key (its "place"); shared: whether another
+    // vertex has it too. Most meshes have no coincident vertices, and then nothing more is done.
+    std::vector<std::uint32_t> place(vertexCount);
+    {
+        // Sorted by key, then vertex: each run's first is its lowest vertex.
+        std::vector<std::pair<VertexKey, std::uint32_t>> keyed(vertexCount);
+        for (std::uint32_t v = 0; v < vertexCount; ++v) keyed[v] = {vertexKey(positions, normals, v), v};
+        std::sort(keyed.begin(), keyed.end());
+        for (std::uint32_t i = 0; i < vertexCount; ++i)
+            place[keyed[i].second] = i > 0 && keyed[i].first == keyed[i - 1].first ? place[keyed[i - 1].second] : keyed[i].second;
+    }
+    std::vector<bool> shared(vertexCount, false);
+    bool any = false;
+    for (std::uint32_t v = 0; v < vertexCount; ++v)
+        if (place[v] != v) shared[v] = shared[place[v]] = any = true;
+    if (!any) return {};
+
+    // The half-edges with an end at a coincident vertex, by the places of their ends; in each run of
+    // one pair of places, the first half-edge (in corner order) is the edge, the others copies of
+    // it whose ends join its ends at the same place.
+    struct Half {
+        std::uint32_t lo, hi, corner;
+    };
+    std::vector<Half> halves;
+    const auto cornerCount = static_cast<std::uint32_t>(triangles.size() * 3);
+    for (std::uint32_t c = 0; c < cornerCount; ++c) {
+        const std::uint32_t a = vertexAt(triangles, c), b = vertexAt(triangles, nextCorner(c));
+        // Between two vertices that no other shares, a copy would be the same two vertices.
+        if ((!shared[a] && !shared[b]) || place[a] == place[b]) continue;
+        halves.push_back({std::min(place[a], place[b]), std::max(place[a], place[b]), c});
+    }
+    std::sort(halves.begin(), halves.end(),
+              [](const Half& x, const Half& y) { return std::tie(x.lo, x.hi, x.corner) < std::tie(y.lo, y.hi, y.corner); });
+
+    std::vector<std::uint32_t> parent(vertexCount);
+    std::iota(parent.begin(), parent.end(), 0u);
+    const auto root = [&](std::uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    const auto unite = [&](std::uint32_t a, std::uint32_t b) {
+        a = root(a), b = root(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    };
+    bool joined = false;
+    for (std::size_t i = 0, first = 0; i < halves.size(); ++i) {
+        if (halves[i].lo != halves[first].lo || halves[i].hi != halves[first].hi) first = i;
+        if (i == first) continue;
+        const std::uint32_t a = vertexAt(triangles, halves[i].corner), b = vertexAt(triangles, nextCorner(halves[i].corner));
+        const std::uint32_t c = vertexAt(triangles, halves[first].corner), d = vertexAt(triangles, nextCorner(halves[first].corner));
+        const bool same = place[a] == place[c];
+        joined = joined || (same ? a != c || b != d : a != d || b != c);
+        unite(a, same ? c : d);
+        unite(b, same ? d : c);
+    }
+    if (!joined) return {};
+
+    std::vector<glm::uvec3> result(triangles.begin(), triangles.end());
+    for (glm::uvec3& t : result)
+        for (int k = 0; k < 3; ++k) t[k] = root(t[k]);
+    return result;
 }
 
 }  // namespace bsnormal::detail

@@ -35,4 +35,13 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 /// edge after the topology is freed: 4 bytes per corner instead of the topology's 8 and more.
 std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology);
 
+/// Options::seams: the triangles with seams closed, for the topology only. Wherever two
+/// half-edges have their ends at the same positions (bit for bit, -0 = +0) and, with supplied
+/// normals, the same normals, their end vertices are one vertex: each vertex is renamed to the
+/// lowest-numbered vertex it is joined to, through any chain of such edges. Vertices that are
+/// only coincident, sharing no edge (the corners of an eye), stay apart. Empty when nothing is
+/// joined. A sort of the vertices and of the half-edges at coincident vertices: O(n log n).
+std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                                  std::span<const glm::vec3> normals);
+
 }  // namespace bsnormal::detail

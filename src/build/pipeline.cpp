@@ -14,8 +14,17 @@
 
 namespace bsnormal::detail {
 
-std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Options& options) {
-    validate(mesh, options);
+std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Options& options) {
+    validate(caller, options);
+    // Joining seams, every step sees them closed: the same faces and corners, only vertices that
+    // a seam split renamed to one of them (same position, same normal), so the field's records
+    // are still per the caller's faces and corners.
+    const bool join = options.seams == SeamJoining::SamePositions ||
+                      (options.seams == SeamJoining::SameNormals && !caller.normals.empty());
+    const std::vector<glm::uvec3> joined =
+        join ? joinSeams(caller.positions, caller.triangles, caller.normals) : std::vector<glm::uvec3>{};
+    const MeshView mesh{caller.positions, joined.empty() ? caller.triangles : std::span<const glm::uvec3>(joined),
+                        caller.normals};
 
     auto storage = std::make_unique<FieldStorage>();
     storage->method = options.method;

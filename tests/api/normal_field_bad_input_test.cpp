@@ -100,6 +100,9 @@ TEST_CASE("build: options out of range", "[bad input]") {
     CHECK_THROWS_WITH(NormalField::build(q.view(), {static_cast<Method>(17)}), Contains("method"));
     CHECK_THROWS_WITH(NormalField::build(q.view(), {Method::BSpline, static_cast<VertexWeighting>(9)}),
                       Contains("weighting"));
+    CHECK_THROWS_WITH(NormalField::build(q.view(), {Method::BSpline, VertexWeighting::Angle, 180.0f,
+                                                    static_cast<SeamJoining>(3)}),
+                      Contains("seams"));
 }
 
 TEST_CASE("build: the error type is bsnormal::Error, a std::runtime_error", "[bad input]") {
