@@ -42,6 +42,11 @@ std::vector<Family> families() {
         {"torus 48x12", [](int l) { return suite::torus(48 << l, 12 << l); }},
         {"torus 24x8", [](int l) { return suite::torus(24 << l, 8 << l); }},
         {"ellipsoid", [](int l) { return suite::ellipsoid(32 << l, 16 << l); }},
+        // Flatter than the first (smallest semi-axis 0.35 of the largest), as issue 10 asks: a
+        // flatter triaxial one, an oblate disc and a needle-thin blade.
+        {"ellipsoid 1:0.6:0.2", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 0.6, 0.2}); }},
+        {"ellipsoid 1:1:0.25", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 1.0, 0.25}); }},
+        {"ellipsoid 1:0.4:0.12", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 0.4, 0.12}); }},
         {"cylinder", [](int l) { return suite::cylinder(24 << l, 8 << l); }},
         {"cone", [](int l) { return suite::cone(32 << l); }},
         {"jittered icosphere", [](int l) { return suite::jitteredIcosphere(2 + l, 5); }, true},

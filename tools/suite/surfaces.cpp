@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <random>
@@ -219,6 +220,12 @@ Surface jitteredIcosphere(int level, std::uint64_t seed) {
 Surface ellipsoid(int segments, int rings, glm::dvec3 e) {
     Surface s;
     s.name = "ellipsoid " + dims(segments, rings);
+    // Other semi-axes than the default's are named, so that each shape is its own suite surface.
+    if (e != glm::dvec3(1.0, 0.6, 0.35)) {
+        char axes[64];
+        std::snprintf(axes, sizeof axes, " %g:%g:%g", e.x, e.y, e.z);  // no commas: a CSV field
+        s.name += axes;
+    }
     s.mesh = latitudeMesh(segments, rings, [e](const glm::dvec3& p) {
         const glm::dvec3 x = p * e;
         return std::pair(x, x / (e * e));

@@ -7,7 +7,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 
 using namespace bsnormal;
@@ -35,6 +37,25 @@ TEST_CASE("Suite: vertices lie on their surfaces and the truth there is the exac
         CHECK(worstPosition < 1e-6);  // float positions
         CHECK(worstNormal < 1e-5);
     }
+}
+
+TEST_CASE("Suite: the flatter ellipsoids lie on their surfaces, with their exact normals and their own names",
+          "[suite]") {
+    std::set<std::string> names{suite::ellipsoid(32, 16).name};
+    for (const glm::dvec3 axes : {glm::dvec3(1.0, 0.6, 0.2), glm::dvec3(1.0, 1.0, 0.25), glm::dvec3(1.0, 0.4, 0.12)}) {
+        const suite::Surface s = suite::ellipsoid(32, 16, axes);
+        INFO(s.name);
+        CHECK(names.insert(s.name).second);
+        double worstNormal = 0.0, worstPosition = 0.0;
+        for (std::size_t v = 0; v < s.mesh.positions.size(); ++v) {
+            const glm::dvec3 p(s.mesh.positions[v]);
+            worstPosition = std::max(worstPosition, std::abs(glm::length(p / axes) - 1.0));
+            worstNormal = std::max(worstNormal, glm::length(s.trueNormal(p) - glm::dvec3(s.mesh.normals[v])));
+        }
+        CHECK(worstPosition < 1e-6);
+        CHECK(worstNormal < 1e-5);
+    }
+    CHECK(suite::ellipsoid(32, 16).name == "ellipsoid 32x16");  // the first keeps its rows' name
 }
 
 TEST_CASE("Suite: the ellipsoid's closest-point normal is perpendicular to the surface", "[suite]") {
