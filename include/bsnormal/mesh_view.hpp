@@ -12,6 +12,8 @@ namespace bsnormal {
 ///
 /// Any triangle soup is accepted: boundaries, non-manifold edges, inconsistent winding, duplicate
 /// and zero-area triangles, unreferenced vertices. What is rejected is listed at NormalField::build.
+/// Faces are joined through shared vertex indices; vertices split at one position (seams) are
+/// joined as Options::seams says.
 struct MeshView {
     /// Vertex positions in object space, any unit. Must be finite.
     std::span<const glm::vec3> positions;
