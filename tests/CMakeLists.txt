@@ -17,6 +17,7 @@ add_executable(bsnormal_tests
     api/normal_field_folds_test.cpp
     api/normal_field_cubic_test.cpp
     api/normal_field_derivatives_test.cpp
+    api/normal_field_seams_test.cpp
     api/concurrency_test.cpp
     api/reflection_test.cpp)
 target_include_directories(bsnormal_tests PRIVATE support)
