@@ -43,6 +43,7 @@ include(GNUInstallDirs)
 set(BSNORMAL_SOURCES
     src/error.cpp
     src/normal_field.cpp
+    src/topology.cpp
     src/build/pipeline.cpp
     src/build/1_validate.cpp
     src/build/2_topology.cpp

@@ -1,9 +1,12 @@
 // NormalField, the facade: build() runs the pipeline of src/build/ (build/pipeline.cpp); the
 // evaluation reads the records of src/eval/ through the kernel chosen when the field was bound.
 
+#include <bsnormal/error.hpp>
 #include <bsnormal/normal_field.hpp>
+#include <bsnormal/topology.hpp>
 
 #include "build/pipeline.hpp"
+#include "common/parallel.hpp"
 #include "eval/kernels.hpp"
 #include "eval/records.hpp"
 
@@ -12,12 +15,39 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 #include <limits>
+#include <string>
 
 namespace bsnormal {
 
 NormalField NormalField::build(const MeshView& mesh, const Options& options) {
     return NormalField(detail::buildFieldStorage(mesh, options));
+}
+
+NormalField NormalField::build(const MeshView& mesh, const Topology& topology, const Options& options) {
+    static const detail::PreparedTopology empty;
+    const detail::PreparedTopology& prepared = topology.prepared_ ? *topology.prepared_ : empty;
+    if (mesh.triangles.size() != prepared.triangles.size())
+        throw Error("bsnormal: the mesh has " + std::to_string(mesh.triangles.size()) +
+                    " triangles but its topology was made for " + std::to_string(prepared.triangles.size()));
+    if (mesh.positions.size() != prepared.vertexCount)
+        throw Error("bsnormal: the mesh has " + std::to_string(mesh.positions.size()) +
+                    " vertices but its topology was made for " + std::to_string(prepared.vertexCount));
+    // The same triangles, checked in parallel blocks; the first difference is named.
+    const std::size_t different = detail::findFirst(
+        detail::resolveThreads(options.threads), (mesh.triangles.size() + 1023) / 1024, [&](std::size_t block) {
+            const std::size_t begin = 1024 * block, count = std::min<std::size_t>(1024, mesh.triangles.size() - begin);
+            return std::memcmp(mesh.triangles.data() + begin, prepared.triangles.data() + begin,
+                               count * sizeof(glm::uvec3)) != 0;
+        });
+    if (different != (mesh.triangles.size() + 1023) / 1024) {
+        std::size_t t = 1024 * different;
+        while (mesh.triangles[t] == prepared.triangles[t]) ++t;
+        throw Error("bsnormal: triangle " + std::to_string(t) + " of the mesh is not the one its topology was made for");
+    }
+    // An empty Topology has no edge table at all: its one valid mesh, the empty one, builds alone.
+    return NormalField(detail::buildFieldStorage(mesh, options, topology.prepared_ ? &prepared : nullptr));
 }
 
 void NormalField::evaluateNormals(std::span<const Hit> hits, std::span<glm::vec3> normals) const noexcept {

@@ -16,7 +16,8 @@ add_executable(bsnormal_tests
     api/real_meshes_test.cpp
     api/normal_field_folds_test.cpp
     api/normal_field_cubic_test.cpp
-    api/concurrency_test.cpp)
+    api/concurrency_test.cpp
+    api/parallel_build_test.cpp)
 target_include_directories(bsnormal_tests PRIVATE support)
 target_link_libraries(bsnormal_tests PRIVATE bsnormal_suite bsnormal::bsnormal Catch2::Catch2 Threads::Threads)
 # The repository's test meshes (data/meshes; sources and terms in data/README.md).

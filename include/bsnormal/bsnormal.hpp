@@ -6,3 +6,4 @@
 #include <bsnormal/mesh_view.hpp>
 #include <bsnormal/normal_field.hpp>
 #include <bsnormal/options.hpp>
+#include <bsnormal/topology.hpp>

@@ -23,6 +23,7 @@ namespace bsnormal {
 namespace detail {
 struct FieldStorage;  // what a build made; defined in the library only
 }
+class Topology;
 
 /// An immutable normal field over one mesh. Build once (allocates, may throw), then evaluate from
 /// any number of threads (const, noexcept, allocation-free). Copies share nothing mutable.
@@ -39,6 +40,14 @@ public:
     /// Everything else is valid input and evaluates to finite unit normals; the fallbacks for
     /// degenerate geometry (zero-area triangles, face normals that cancel) are in docs/method.md.
     static NormalField build(const MeshView& mesh, const Options& options = {});
+
+    /// The refit of a deforming mesh: build(mesh, options), bit for bit, for a mesh whose
+    /// triangles `topology` was made from (include <bsnormal/topology.hpp>). Skips what depends on
+    /// the triangles alone: their validation and edge grouping. Throws Error when mesh.triangles
+    /// differs from the topology's (another count, or the first triangle that differs, named),
+    /// when mesh.positions does not have the topology's vertex count, and for every other bad
+    /// input that build names.
+    static NormalField build(const MeshView& mesh, const Topology& topology, const Options& options = {});
 
     /// The shading normal at a point of a face.
     ///

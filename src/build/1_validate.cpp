@@ -1,4 +1,5 @@
 #include "build/1_validate.hpp"
+#include "common/parallel.hpp"
 #include "common/vectors.hpp"
 
 #include <bsnormal/error.hpp>
@@ -26,7 +27,19 @@ std::string describe(const glm::vec3& v) {
 
 }  // namespace
 
-void validate(const MeshView& mesh, const Options& options) {
+void validateTriangles(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
+    const std::size_t t = findFirst(threads, triangles.size(), [&](std::size_t i) {
+        const glm::uvec3& tri = triangles[i];
+        return tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount;
+    });
+    if (t == triangles.size()) return;
+    for (int k = 0; k < 3; ++k)
+        if (triangles[t][k] >= vertexCount)
+            fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(triangles[t][k]) +
+                 ", but the mesh has " + std::to_string(vertexCount) + " vertices");
+}
+
+void validate(const MeshView& mesh, const Options& options, bool checkTriangles) {
     if (options.method != Method::Flat && options.method != Method::Phong &&
         options.method != Method::BSpline && options.method != Method::PN && options.method != Method::Cubic)
         fail("Options::method has no valid value (" +
@@ -48,27 +61,21 @@ void validate(const MeshView& mesh, const Options& options) {
         fail("normals has " + std::to_string(mesh.normals.size()) + " entries but positions has " +
              std::to_string(mesh.positions.size()) + " (normals must be empty or one per vertex)");
 
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        if (!isFinite(mesh.positions[i]))
-            fail("position of vertex " + std::to_string(i) + " is not finite " +
-                 describe(mesh.positions[i]));
+    // The scans run in parallel but report the lowest culprit, as one thread would.
+    const unsigned threads = resolveThreads(options.threads);
+    const std::span<const glm::vec3> positions = mesh.positions, normals = mesh.normals;
+    if (const std::size_t i = findFirst(threads, positions.size(), [&](std::size_t v) { return !isFinite(positions[v]); });
+        i < positions.size())
+        fail("position of vertex " + std::to_string(i) + " is not finite " + describe(positions[i]));
 
-    for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-        const glm::vec3& n = mesh.normals[i];
-        if (!isFinite(n))
-            fail("supplied normal of vertex " + std::to_string(i) + " is not finite " + describe(n));
-        if (hasZeroLength(n))
-            fail("supplied normal of vertex " + std::to_string(i) + " has zero length");
+    if (const std::size_t i = findFirst(threads, normals.size(),
+                                        [&](std::size_t v) { return !isFinite(normals[v]) || hasZeroLength(normals[v]); });
+        i < normals.size()) {
+        const glm::vec3& n = normals[i];
+        if (!isFinite(n)) fail("supplied normal of vertex " + std::to_string(i) + " is not finite " + describe(n));
+        fail("supplied normal of vertex " + std::to_string(i) + " has zero length");
     }
-
-    const std::size_t vertexCount = mesh.positions.size();
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::uvec3& tri = mesh.triangles[t];
-        for (int k = 0; k < 3; ++k)
-            if (tri[k] >= vertexCount)
-                fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(tri[k]) +
-                     ", but the mesh has " + std::to_string(vertexCount) + " vertices");
-    }
+    if (checkTriangles) validateTriangles(mesh.triangles, mesh.positions.size(), threads);
 }
 
 }  // namespace bsnormal::detail

@@ -27,12 +27,12 @@ struct EdgeTopology {
 };
 
 /// Groups the half-edges by undirected edge with two counting-sort passes: O(V + F) time and
-/// memory, whatever the valences.
-EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount);
+/// memory, whatever the valences; the same result for any thread count.
+EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads = 1);
 
 /// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),
 /// kNone for a half-edge whose ends are one vertex. What lets a per-edge computation run once per
 /// edge after the topology is freed: 4 bytes per corner instead of the topology's 8 and more.
-std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology);
+std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

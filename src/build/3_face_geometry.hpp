@@ -22,11 +22,11 @@ struct FaceGeometry {
 };
 
 FaceGeometry computeFaceGeometry(std::span<const glm::vec3> positions,
-                                 std::span<const glm::uvec3> triangles);
+                                 std::span<const glm::uvec3> triangles, unsigned threads = 1);
 
 /// Gives each degenerate face a normal so that Flat shading and fallbacks stay finite: the
 /// normalized sum of the normals of the non-degenerate faces sharing an edge with it, else +Z.
 void assignDegenerateNormals(FaceGeometry& geometry, std::span<const glm::uvec3> triangles,
-                             const EdgeTopology& topology);
+                             const EdgeTopology& topology, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

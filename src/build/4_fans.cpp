@@ -1,5 +1,7 @@
 #include "build/4_fans.hpp"
 
+#include "common/parallel.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -41,11 +43,18 @@ bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<co
 }
 
 Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology,
-              const FaceGeometry& geometry, double creaseAngleRadians) {
+              const FaceGeometry& geometry, double creaseAngleRadians, unsigned threads) {
     const std::size_t cornerCount = triangles.size() * 3;
+    // Which edges are smooth (the dihedral angles: most of the work) in parallel; the joins, whose
+    // result does not depend on their order, on one thread.
+    std::vector<std::uint8_t> smooth(topology.edgeCount());
+    forEachChunk(threads, smooth.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto e = std::uint32_t(begin); e < end; ++e)
+            smooth[e] = isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians);
+    });
     DisjointSets sets(cornerCount);
     for (std::uint32_t e = 0; e < topology.edgeCount(); ++e) {
-        if (!isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians)) continue;
+        if (!smooth[e]) continue;
         const auto halfEdges = topology.halfEdgesOf(e);
         // h1 runs a -> b, h2 runs b -> a: join the corners at a, and the corners at b.
         const std::uint32_t h1 = halfEdges[0], h2 = halfEdges[1];

@@ -30,6 +30,6 @@ bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<co
 /// Partitions the corners into fans (union-find across smooth edges). Fans are numbered in the
 /// order of their first corner, so the result depends only on the input.
 Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology,
-              const FaceGeometry& geometry, double creaseAngleRadians);
+              const FaceGeometry& geometry, double creaseAngleRadians, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

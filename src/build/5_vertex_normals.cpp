@@ -1,5 +1,7 @@
 #include "build/5_vertex_normals.hpp"
 
+#include "common/parallel.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -187,63 +189,84 @@ private:
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
                           VertexWeighting weighting, std::span<const glm::vec3> supplied,
-                          const EdgeTopology& topology, double creaseAngleRadians) {
+                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads) {
     if (!supplied.empty()) {
         const std::size_t fanCount = fans.count();
         fans.normal.resize(fanCount);
-        for (std::size_t fan = 0; fan < fanCount; ++fan)
-            fans.normal[fan] = glm::normalize(glm::dvec3(supplied[fans.vertexOfFan[fan]]));
+        forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t fan = begin; fan < end; ++fan)
+                fans.normal[fan] = glm::normalize(glm::dvec3(supplied[fans.vertexOfFan[fan]]));
+        });
         // A corner whose supplied normal is not above its face takes the face's normal, as a fan
-        // of its own (docs/method.md, section 2, "Folds").
-        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+        // of its own (docs/method.md, section 2, "Folds"); rare, so found in parallel and moved on one thread.
+        const auto folded = [&](std::uint32_t c) {
             const std::uint32_t f = c / 3;
-            if (geometry.degenerate(f) || aboveFace(fans.normal[fans.fanOfCorner[c]], geometry.normal[f])) continue;
-            fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fans.fanOfCorner[c]], geometry.normal[f]);
+            return !geometry.degenerate(f) && !aboveFace(fans.normal[fans.fanOfCorner[c]], geometry.normal[f]);
+        };
+        const std::size_t cornerCount = fans.fanOfCorner.size();
+        for (std::size_t c = findFirst(threads, cornerCount, [&](std::size_t i) { return folded(std::uint32_t(i)); });
+             c < cornerCount; ++c) {
+            if (!folded(std::uint32_t(c))) continue;
+            fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fans.fanOfCorner[c]], geometry.normal[c / 3]);
         }
         return;
     }
 
+    // Each fan sums its corners' weighted face normals in increasing corner order, as one loop
+    // over the corners would, but fan by fan in parallel (corners grouped by fan first): the same
+    // sums, bit for bit, for any thread count.
     const CornerWeights weights{positions, triangles, geometry, weighting};
-    std::vector<glm::dvec3> sum(fans.count(), glm::dvec3(0.0));
-    std::vector<double> weightSum(fans.count(), 0.0);
-    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
-        if (geometry.degenerate(c / 3)) continue;
-        const double w = weights(c);
-        sum[fans.fanOfCorner[c]] += w * geometry.normal[c / 3];
-        weightSum[fans.fanOfCorner[c]] += w;
-    }
-
     fans.normal.resize(fans.count());
-    std::vector<bool> cancelled(fans.count(), false);
-    for (std::size_t fan = 0; fan < fans.count(); ++fan) {
-        cancelled[fan] = cancels(sum[fan], weightSum[fan]);
-        if (!cancelled[fan]) fans.normal[fan] = sum[fan] / glm::length(sum[fan]);
+    std::vector<std::uint8_t> cancelled(fans.count(), 0);
+    {
+        std::vector<std::uint32_t> start;
+        const std::vector<std::uint32_t> byFan = groupByKey(
+            threads, fans.fanOfCorner.size(), fans.count(), [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, start);
+        forEachChunk(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t fan = begin; fan < end; ++fan) {
+                glm::dvec3 sum(0.0);
+                double weightSum = 0.0;
+                for (std::uint32_t i = start[fan]; i < start[fan + 1]; ++i) {
+                    const std::uint32_t c = byFan[i];
+                    if (geometry.degenerate(c / 3)) continue;
+                    const double w = weights(c);
+                    sum += w * geometry.normal[c / 3];
+                    weightSum += w;
+                }
+                cancelled[fan] = cancels(sum, weightSum);
+                if (!cancelled[fan]) fans.normal[fan] = sum / glm::length(sum);
+            }
+        });
     }
-    sum = {};
-    weightSum = {};
 
     // Split cancelled fans. The first corner keeps the fan's number, later ones get new fans.
-    std::vector<bool> reused(fans.count(), false);
-    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
-        const std::uint32_t fan = fans.fanOfCorner[c];
-        if (!cancelled[fan]) continue;
-        const glm::dvec3& faceNormal = geometry.normal[c / 3];
-        if (!reused[fan]) {
-            reused[fan] = true;
-            fans.normal[fan] = faceNormal;
-        } else {
-            fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fan], faceNormal);
+    if (std::find(cancelled.begin(), cancelled.end(), std::uint8_t(1)) != cancelled.end()) {
+        std::vector<bool> reused(fans.count(), false);
+        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+            const std::uint32_t fan = fans.fanOfCorner[c];
+            if (fan >= cancelled.size() || !cancelled[fan]) continue;
+            const glm::dvec3& faceNormal = geometry.normal[c / 3];
+            if (!reused[fan]) {
+                reused[fan] = true;
+                fans.normal[fan] = faceNormal;
+            } else {
+                fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fan], faceNormal);
+            }
         }
     }
 
     // Folds: fans whose normal is below one of their faces. Most meshes have none, and then
-    // nothing more is done or allocated.
+    // nothing more is done or allocated (the first is looked for in parallel).
     const std::size_t fanCount = fans.count();
+    const auto below = [&](std::size_t c) {
+        return !geometry.degenerate(c / 3) && !aboveFace(fans.normal[fans.fanOfCorner[c]], geometry.normal[c / 3]);
+    };
+    const std::size_t firstBelow = findFirst(threads, fans.fanOfCorner.size(), below);
     std::vector<std::uint32_t> folded;  // fan numbers, increasing
     std::vector<bool> isFolded;
-    for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+    for (std::size_t c = firstBelow; c < fans.fanOfCorner.size(); ++c) {
+        if (!below(c)) continue;
         const std::uint32_t fan = fans.fanOfCorner[c];
-        if (geometry.degenerate(c / 3) || aboveFace(fans.normal[fan], geometry.normal[c / 3])) continue;
         if (isFolded.empty()) isFolded.assign(fanCount, false);
         if (!isFolded[fan]) folded.push_back(fan);
         isFolded[fan] = true;

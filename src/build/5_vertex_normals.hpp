@@ -35,6 +35,6 @@ inline constexpr double kFoldMargin = 1e-3;
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
                           VertexWeighting weighting, std::span<const glm::vec3> supplied,
-                          const EdgeTopology& topology, double creaseAngleRadians);
+                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

@@ -1,6 +1,7 @@
 #include "build/6_edge_details.hpp"
 
 #include "build/3_face_geometry.hpp"
+#include "common/parallel.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -73,64 +74,76 @@ struct FanStats {
 class FanNeighbourhoods {
 public:
     FanNeighbourhoods(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                      const Fans& fans, const FaceGeometry& geometry)
+                      const Fans& fans, const FaceGeometry& geometry, unsigned threads)
         : positions_(positions), fans_(fans) {
         const std::size_t fanCount = fans.count();
-        std::vector<std::uint32_t> rawStart(fanCount + 1, 0);
-        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) rawStart[fans.fanOfCorner[c] + 1] += 2;
-        for (std::size_t f = 0; f < fanCount; ++f) rawStart[f + 1] += rawStart[f];
+        // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
+        std::vector<std::uint32_t> cornerStart;
+        const std::vector<std::uint32_t> cornersByFan = groupByKey(
+            threads, fans.fanOfCorner.size(), fanCount, [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, cornerStart);
 
         // Each corner of a fan contributes its face's two other corners; straightness is a
         // question about the surface, so it is measured in the plane of the fan's faces (their
-        // normals summed), not in that of a supplied normal, which may be tilted far from it.
+        // normals summed in corner order), not in that of a supplied normal, which may be tilted
+        // far from it. Pass 1 sorts each fan's raw neighbours in place and counts the distinct
+        // ones; pass 2 writes them at their places and fits the fan's statistics.
         struct Raw {
             std::uint32_t vertex, fan;
         };
-        std::vector<Raw> raw(rawStart[fanCount]);
+        std::vector<Raw> raw(2 * fans.fanOfCorner.size());
         std::vector<glm::dvec3> plane(fanCount, glm::dvec3(0.0));
-        {
-            std::vector<std::uint32_t> fill(rawStart.begin(), rawStart.end() - 1);
-            for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
-                const std::uint32_t fan = fans.fanOfCorner[c];
-                plane[fan] += geometry.normal[c / 3];
-                for (std::uint32_t other : {nextCorner(c), prevCorner(c)})
-                    raw[fill[fan]++] = {vertexAt(triangles, other), fans.fanOfCorner[other]};
-            }
-        }
-
         start_.resize(fanCount + 1);
-        neighbours_.reserve(raw.size() / 2 + fanCount);
+        forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t fan = begin; fan < end; ++fan) {
+                const auto first = raw.begin() + 2 * std::ptrdiff_t(cornerStart[fan]);
+                auto fill = first;
+                for (std::uint32_t i = cornerStart[fan]; i < cornerStart[fan + 1]; ++i) {
+                    const std::uint32_t c = cornersByFan[i];
+                    plane[fan] += geometry.normal[c / 3];
+                    for (std::uint32_t other : {nextCorner(c), prevCorner(c)})
+                        *fill++ = {vertexAt(triangles, other), fans.fanOfCorner[other]};
+                }
+                std::sort(first, fill, [](const Raw& x, const Raw& y) {
+                    return x.vertex != y.vertex ? x.vertex < y.vertex : x.fan < y.fan;
+                });
+                std::uint32_t distinct = 0;
+                for (auto it = first; it != fill; ++it) distinct += it == first || it->vertex != (it - 1)->vertex;
+                start_[fan + 1] = distinct;
+            }
+        });
+        start_[0] = 0;
+        for (std::size_t fan = 0; fan < fanCount; ++fan) start_[fan + 1] += start_[fan];
+
+        neighbours_.resize(start_[fanCount]);
         angularCount_.resize(fanCount);
         stats_.resize(fanCount);
-        for (std::uint32_t fan = 0; fan < fanCount; ++fan) {
-            start_[fan] = static_cast<std::uint32_t>(neighbours_.size());
-            auto first = raw.begin() + rawStart[fan], last = raw.begin() + rawStart[fan + 1];
-            std::sort(first, last, [](const Raw& a, const Raw& b) {
-                return a.vertex != b.vertex ? a.vertex < b.vertex : a.fan < b.fan;
-            });
-            bool open = false;
-            for (auto it = first; it != last;) {
-                // A neighbour seen from one face only lies on the fan's border. One seen through
-                // several fans (a crease ending here) gets the mean of its normals: a linear
-                // combination, like everything else in the stencil.
-                auto runEnd = it;
-                glm::dvec3 sum(0.0);
-                int distinct = 0;
-                for (; runEnd != last && runEnd->vertex == it->vertex; ++runEnd)
-                    if (runEnd == it || runEnd->fan != (runEnd - 1)->fan) {
-                        sum += fans.normal[runEnd->fan];
-                        ++distinct;
-                    }
-                open = open || runEnd - it == 1;
-                neighbours_.push_back({it->vertex, 0.0f, glm::vec3(sum / double(distinct))});
-                it = runEnd;
+        forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (auto fan = std::uint32_t(begin); fan < end; ++fan) {
+                auto first = raw.begin() + 2 * std::ptrdiff_t(cornerStart[fan]),
+                     last = raw.begin() + 2 * std::ptrdiff_t(cornerStart[fan + 1]);
+                bool open = false;
+                std::uint32_t out = start_[fan];
+                for (auto it = first; it != last;) {
+                    // A neighbour seen from one face only lies on the fan's border. One seen through
+                    // several fans (a crease ending here) gets the mean of its normals: a linear
+                    // combination, like everything else in the stencil.
+                    auto runEnd = it;
+                    glm::dvec3 sum(0.0);
+                    int distinct = 0;
+                    for (; runEnd != last && runEnd->vertex == it->vertex; ++runEnd)
+                        if (runEnd == it || runEnd->fan != (runEnd - 1)->fan) {
+                            sum += fans.normal[runEnd->fan];
+                            ++distinct;
+                        }
+                    open = open || runEnd - it == 1;
+                    neighbours_[out++] = {it->vertex, 0.0f, glm::vec3(sum / double(distinct))};
+                    it = runEnd;
+                }
+                const double length = glm::length(plane[fan]);
+                stats_[fan].open = open;
+                prepareFan(fan, out, length > 1e-9 ? plane[fan] / length : glm::normalize(fans.normal[fan]));
             }
-            const double length = glm::length(plane[fan]);
-            stats_[fan].open = open;
-            prepareFan(fan, static_cast<std::uint32_t>(neighbours_.size()),
-                       length > 1e-9 ? plane[fan] / length : glm::normalize(fans.normal[fan]));
-        }
-        start_[fanCount] = static_cast<std::uint32_t>(neighbours_.size());
+        });
     }
 
     // The neighbour of the fan's vertex that continues the direction towards `towards` most
@@ -287,54 +300,73 @@ CanonicalEdge canonicalEdge(std::uint32_t c, std::span<const glm::uvec3> triangl
     return e;
 }
 
+// The detail of one half-edge, computed (not copied): its ends in the canonical direction.
+EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge, const Fans& fans,
+                      bool normalsFromPositions) {
+    const auto [vi, vj, fi, fj, forward] = edge;
+    const glm::dvec3 pi = hoods.position(vi), pj = hoods.position(vj);
+    const glm::dvec3 &ni = fans.normal[fi], &nj = fans.normal[fj];
+    std::optional<glm::dvec3> di = secondDifference(hoods, fi, pi, ni, pj, nj);
+    std::optional<glm::dvec3> dj = secondDifference(hoods, fj, pj, nj, pi, ni);
+    // An end without a continuation borrows the other end's: exact for a quadratic field.
+    if (!di && !dj) return {};
+    if (!di) di = dj;
+    if (!dj) dj = di;
+    glm::dvec3 mid = -(*di + *dj) / 4.0;
+
+    if (normalsFromPositions) {
+        // Pull the edge's midpoint normal towards perpendicular to the chord, the condition
+        // of curved PN triangles, where estimated normals are least to be trusted: on
+        // sphere-like regions (where the condition is exact), where the Jacobian leaves the
+        // normals' variation unexplained (estimation noise), and on fans cut open by a
+        // boundary or hard edge (one-sided averages): docs/method.md, "The midpoint pull".
+        const FanStats &si = hoods.stats(fi), &sj = hoods.stats(fj);
+        const double u = 0.5 * (si.umbilicity + sj.umbilicity);
+        const double noise = std::min(1.0, 0.5 * (si.residual + sj.residual) / kNoisyResidual);
+        const double weight = si.open || sj.open ? 1.0 : std::max(u * u * u * u, noise);
+        const glm::dvec3 d = glm::normalize(pj - pi);
+        const double along = glm::dot(d, ni + nj) / 2.0 + glm::dot(d, mid) / 4.0;
+        mid -= 4.0 * weight * along * d;
+    }
+    EdgeDetail detail;
+    detail.mid = glm::vec3(mid);
+    detail.skew = glm::vec3((forward ? 1.0 : -1.0) * (*di - *dj) / 12.0);
+    return detail;
+}
+
 }  // namespace
 
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions) {
-    const FanNeighbourhoods hoods(positions, triangles, fans, geometry);
+                                           bool normalsFromPositions, unsigned threads) {
+    const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads);
     std::vector<EdgeDetail> details(triangles.size() * 3);
-    for (std::uint32_t c = 0; c < details.size(); ++c) {
-        if (geometry.degenerate(c / 3)) continue;  // its corners are flat fans: no detail
-        // Both faces of a smooth edge must compute bit-identical curves: work in one canonical
-        // direction, and on the same fans copy what the edge's first half-edge computed.
-        const auto [vi, vj, fi, fj, forward] = canonicalEdge(c, triangles, fans);
-        if (const std::uint32_t h = firstHalfEdge[c]; h < c && !geometry.degenerate(h / 3)) {
-            const CanonicalEdge first = canonicalEdge(h, triangles, fans);
-            if (first.fi == fi && first.fj == fj) {
-                details[c].mid = details[h].mid;
-                details[c].skew = first.forward == forward ? details[h].skew : -details[h].skew;
-                continue;
-            }
+    // Both faces of a smooth edge must compute bit-identical curves: work in one canonical
+    // direction, and where the edge's first half-edge has the same fans, copy what it computed.
+    // So two parallel passes: the half-edges that compute, then the ones that copy.
+    const auto copiesFrom = [&](std::uint32_t c) {
+        const std::uint32_t h = firstHalfEdge[c];
+        if (!(h < c) || geometry.degenerate(h / 3)) return kNone;
+        const CanonicalEdge first = canonicalEdge(h, triangles, fans), own = canonicalEdge(c, triangles, fans);
+        return first.fi == own.fi && first.fj == own.fj ? h : kNone;
+    };
+    forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            if (geometry.degenerate(c / 3) || copiesFrom(c) != kNone) continue;  // degenerate: flat fans, no detail
+            details[c] = edgeDetail(hoods, canonicalEdge(c, triangles, fans), fans, normalsFromPositions);
         }
-        const glm::dvec3 pi = hoods.position(vi), pj = hoods.position(vj);
-        const glm::dvec3 &ni = fans.normal[fi], &nj = fans.normal[fj];
-        std::optional<glm::dvec3> di = secondDifference(hoods, fi, pi, ni, pj, nj);
-        std::optional<glm::dvec3> dj = secondDifference(hoods, fj, pj, nj, pi, ni);
-        // An end without a continuation borrows the other end's: exact for a quadratic field.
-        if (!di && !dj) continue;
-        if (!di) di = dj;
-        if (!dj) dj = di;
-        glm::dvec3 mid = -(*di + *dj) / 4.0;
-
-        if (normalsFromPositions) {
-            // Pull the edge's midpoint normal towards perpendicular to the chord, the condition
-            // of curved PN triangles, where estimated normals are least to be trusted: on
-            // sphere-like regions (where the condition is exact), where the Jacobian leaves the
-            // normals' variation unexplained (estimation noise), and on fans cut open by a
-            // boundary or hard edge (one-sided averages): docs/method.md, "The midpoint pull".
-            const FanStats &si = hoods.stats(fi), &sj = hoods.stats(fj);
-            const double u = 0.5 * (si.umbilicity + sj.umbilicity);
-            const double noise = std::min(1.0, 0.5 * (si.residual + sj.residual) / kNoisyResidual);
-            const double weight = si.open || sj.open ? 1.0 : std::max(u * u * u * u, noise);
-            const glm::dvec3 d = glm::normalize(pj - pi);
-            const double along = glm::dot(d, ni + nj) / 2.0 + glm::dot(d, mid) / 4.0;
-            mid -= 4.0 * weight * along * d;
+    });
+    forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            if (geometry.degenerate(c / 3)) continue;
+            const std::uint32_t h = copiesFrom(c);
+            if (h == kNone) continue;
+            const bool same = canonicalEdge(h, triangles, fans).forward == canonicalEdge(c, triangles, fans).forward;
+            details[c].mid = details[h].mid;
+            details[c].skew = same ? details[h].skew : -details[h].skew;
         }
-        details[c].mid = glm::vec3(mid);
-        details[c].skew = glm::vec3((forward ? 1.0 : -1.0) * (*di - *dj) / 12.0);
-    }
+    });
     return details;
 }
 

@@ -30,6 +30,6 @@ struct EdgeDetail {
 std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions);
+                                           bool normalsFromPositions, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

@@ -2,6 +2,7 @@
 
 #include "build/pn_mid_edge.hpp"
 #include "common/indices.hpp"
+#include "common/parallel.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -94,11 +95,16 @@ glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], d
 }
 
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology) {
+                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology,
+                                   unsigned threads) {
+    // The loops whose every item writes its own elements run in parallel; the groups' sort and
+    // the fit's sums (order-dependent in floating point) on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
     std::vector<glm::dvec3> normal(cornerCount);
-    for (std::size_t c = 0; c < cornerCount; ++c) normal[c] = cubicCornerNormal(fans, c);
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c) normal[c] = cubicCornerNormal(fans, c);
+    });
 
     // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
     // (supplied normals across a crease) share one, so that the fit sees all their edges.
@@ -126,17 +132,19 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
     // normal at both of its ends (the edges the field is continuous across).
     std::vector<std::uint32_t> joined(cornerCount, kNone);
-    for (std::uint32_t e = 0; e < topology.edgeCount(); ++e) {
-        const auto h = topology.halfEdgesOf(e);
-        if (h.size() != 2) continue;
-        const std::uint32_t a = h[0], b = h[1];
-        if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
-            vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
-            continue;
-        if (normal[a] != normal[nextCorner(b)] || normal[nextCorner(a)] != normal[b]) continue;
-        joined[a] = b;
-        joined[b] = a;
-    }
+    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto e = std::uint32_t(begin); e < end; ++e) {
+            const auto h = topology.halfEdgesOf(e);
+            if (h.size() != 2) continue;
+            const std::uint32_t a = h[0], b = h[1];
+            if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
+                vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
+                continue;
+            if (normal[a] != normal[nextCorner(b)] || normal[nextCorner(a)] != normal[b]) continue;
+            joined[a] = b;
+            joined[b] = a;
+        }
+    });
 
     // The symmetric Jacobian fit (docs/method.md, "The cubic method"): per group, the symmetric
     // map S of its tangent plane that best takes each edge e from the vertex to PN's derivative
@@ -170,14 +178,16 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 A[g] += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
                 B[g] += weight * (y1 * r1 + y2 * r2);
             }
-        for (std::size_t g = 0; g < groups; ++g) {
-            if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
-            const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g];
-            if (!finite(abc)) continue;
-            jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
-                          abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
-                          abc.z * glm::outerProduct(t2[g], t2[g]);
-        }
+        forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t g = begin; g < end; ++g) {
+                if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
+                const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g];
+                if (!finite(abc)) continue;
+                jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
+                              abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+                              abc.z * glm::outerProduct(t2[g], t2[g]);
+            }
+        });
     }
 
     CubicControls out;
@@ -191,25 +201,35 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const glm::dvec3 tangent = limited(je - glm::dot(je, n) * n, kCubicLargestStep);
         return (0.5 * tangent + 0.5 * d) / 3.0;
     };
-    for (std::size_t c = 0; c < cornerCount; ++c) {
-        const std::uint32_t other = joined[c];
-        if (other != kNone && other < c) {  // the lower half-edge's, in this direction
-            out.edge[2 * c] = out.edge[2 * std::size_t(other) + 1];
-            out.edge[2 * c + 1] = out.edge[2 * std::size_t(other)];
-            continue;
+    // Two passes: the half-edges that compute, then those that copy the lower half-edge's.
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c) {
+            if (const std::uint32_t other = joined[c]; other != kNone && other < c) continue;
+            const std::size_t next = nextCorner(std::uint32_t(c));
+            out.edge[2 * c] = offset(c, next);
+            out.edge[2 * c + 1] = offset(next, c);
         }
-        const std::size_t next = nextCorner(std::uint32_t(c));
-        out.edge[2 * c] = offset(c, next);
-        out.edge[2 * c + 1] = offset(next, c);
-    }
+    });
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c) {
+            const std::uint32_t other = joined[c];
+            if (other == kNone || !(other < c)) continue;
+            out.edge[2 * c] = out.edge[2 * std::size_t(other) + 1];  // the lower half-edge's, in this direction
+            out.edge[2 * c + 1] = out.edge[2 * std::size_t(other)];
+        }
+    });
 
     // The centre rule's fade: the largest angle between the face's corner normals.
     out.centre.resize(faceCount);
-    for (std::size_t f = 0; f < faceCount; ++f) {
-        double spread = 0.0;
-        for (int k = 0; k < 3; ++k) spread = std::max(spread, angleDegrees(normal[3 * f + k], normal[3 * f + (k + 1) % 3]));
-        out.centre[f] = std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
-    }
+    forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t f = begin; f < end; ++f) {
+            double spread = 0.0;
+            for (int k = 0; k < 3; ++k)
+                spread = std::max(spread, angleDegrees(normal[3 * f + k], normal[3 * f + (k + 1) % 3]));
+            out.centre[f] =
+                std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
+        }
+    });
 
     // Every face's cubic, for the correction.
     auto cubicOf = [&](std::size_t f) {
@@ -237,43 +257,45 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
     // average of their two cross derivatives; V = (face height) x (the change face f needs).
     out.correction.assign(3 * cornerCount, glm::dvec3(0.0));
-    for (std::size_t f = 0; f < faceCount; ++f) {
-        glm::dvec3 pf[3];
-        for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
-        const Cubic F = cubicOf(f);
-        for (int k = 0; k < 3; ++k) {
-            const std::size_t c = 3 * f + std::size_t(k);
-            if (joined[c] == kNone) continue;
-            const std::size_t g = joined[c] / 3;
-            const int kg = int(joined[c] % 3);
-            if (geometry.degenerate(f) || geometry.degenerate(g)) continue;
-            glm::dvec3 pg[3];
-            for (int i = 0; i < 3; ++i) pg[i] = position(3 * g + std::size_t(i));
-            const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
-            const glm::dvec3 chord = pf[k1] - pf[k];
-            const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], chord));
-            const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
-            const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
-            if (!(height > 0.0) || !std::isfinite(height)) continue;
-            const Cubic G = cubicOf(g);
-            const double ts[3] = {0.0, 0.5, 1.0};
-            glm::dvec3 v[3];
-            bool ok = true;
-            for (int s = 0; s < 3; ++s) {
-                double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
-                wf[k] = 1.0 - ts[s];
-                wf[k1] = ts[s];
-                wg[kg] = ts[s];  // g runs the edge the other way
-                wg[kg1] = 1.0 - ts[s];
-                const glm::dvec3 df = directional(F, pf, geometry.normal[f], wf, uf);
-                const glm::dvec3 dg = directional(G, pg, geometry.normal[g], wg, ug);
-                v[s] = height * (0.5 * (df - dg) - df);
-                ok = ok && finite(v[s]);
+    forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t f = begin; f < end; ++f) {
+            glm::dvec3 pf[3];
+            for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
+            const Cubic F = cubicOf(f);
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t c = 3 * f + std::size_t(k);
+                if (joined[c] == kNone) continue;
+                const std::size_t g = joined[c] / 3;
+                const int kg = int(joined[c] % 3);
+                if (geometry.degenerate(f) || geometry.degenerate(g)) continue;
+                glm::dvec3 pg[3];
+                for (int i = 0; i < 3; ++i) pg[i] = position(3 * g + std::size_t(i));
+                const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
+                const glm::dvec3 chord = pf[k1] - pf[k];
+                const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], chord));
+                const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
+                const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
+                if (!(height > 0.0) || !std::isfinite(height)) continue;
+                const Cubic G = cubicOf(g);
+                const double ts[3] = {0.0, 0.5, 1.0};
+                glm::dvec3 v[3];
+                bool ok = true;
+                for (int s = 0; s < 3; ++s) {
+                    double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
+                    wf[k] = 1.0 - ts[s];
+                    wf[k1] = ts[s];
+                    wg[kg] = ts[s];  // g runs the edge the other way
+                    wg[kg1] = 1.0 - ts[s];
+                    const glm::dvec3 df = directional(F, pf, geometry.normal[f], wf, uf);
+                    const glm::dvec3 dg = directional(G, pg, geometry.normal[g], wg, ug);
+                    v[s] = height * (0.5 * (df - dg) - df);
+                    ok = ok && finite(v[s]);
+                }
+                if (!ok) continue;
+                for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
             }
-            if (!ok) continue;
-            for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
         }
-    }
+    });
     return out;
 }
 

@@ -41,7 +41,8 @@ glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner);
 inline constexpr double kCubicLargestStep = 64.0;
 
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology);
+                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology,
+                                   unsigned threads = 1);
 
 /// The centre control of a face from its corner normals n, its six edge controls (absolute, in the
 /// order edge 0 next to corner 0, next to corner 1, edge 1 ..., edge 2 ...) and its step s: the

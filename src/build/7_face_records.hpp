@@ -13,13 +13,16 @@
 
 namespace bsnormal::detail {
 
-void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry);
-void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry);
+// Each runs over the faces in parallel (`threads`); the records, the scales and the clamped
+// faces' list are the same for any thread count.
+void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsigned threads = 1);
+void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads = 1);
 void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
-                    std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry);
+                    std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
+                    unsigned threads = 1);
 void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
-                         std::span<const EdgeDetail> details);
+                         std::span<const EdgeDetail> details, unsigned threads = 1);
 void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
-                       const CubicControls& controls);
+                       const CubicControls& controls, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

@@ -8,57 +8,82 @@
 #include "build/6_edge_details.hpp"
 #include "build/6b_cubic_controls.hpp"
 #include "build/7_face_records.hpp"
+#include "common/parallel.hpp"
 
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace bsnormal::detail {
 
-std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Options& options) {
-    validate(mesh, options);
+std::size_t PreparedTopology::memoryBytes() const {
+    return triangles.capacity() * sizeof(glm::uvec3) +
+           (edges.edgeOfHalfEdge.capacity() + edges.first.capacity() + edges.halfEdges.capacity() +
+            firstHalfEdge.capacity()) *
+               sizeof(std::uint32_t);
+}
+
+PreparedTopology prepareTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
+    validateTriangles(triangles, vertexCount, threads);
+    PreparedTopology prepared;
+    prepared.triangles.assign(triangles.begin(), triangles.end());
+    prepared.vertexCount = vertexCount;
+    prepared.edges = buildEdgeTopology(triangles, vertexCount, threads);
+    prepared.firstHalfEdge = firstHalfEdgeOfEdges(prepared.edges, threads);
+    return prepared;
+}
+
+std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& mesh, const Options& options,
+                                                const PreparedTopology* prepared) {
+    validate(mesh, options, prepared == nullptr);
+    const unsigned threads = resolveThreads(options.threads);
 
     auto storage = std::make_unique<FieldStorage>();
     storage->method = options.method;
     storage->faceCount = static_cast<std::uint32_t>(mesh.triangles.size());
 
-    EdgeTopology topology = buildEdgeTopology(mesh.triangles, mesh.positions.size());
+    EdgeTopology built;  // step 2's, when no prepared one is given
+    if (!prepared) built = buildEdgeTopology(mesh.triangles, mesh.positions.size(), threads);
+    const EdgeTopology& topology = prepared ? prepared->edges : built;
     // Degenerate faces borrow their neighbours' normals, found through the topology.
-    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles);
-    assignDegenerateNormals(geometry, mesh.triangles, topology);
+    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles, threads);
+    assignDegenerateNormals(geometry, mesh.triangles, topology, threads);
     if (options.method == Method::Flat) {
-        buildFlatRecords(*storage, geometry);
+        buildFlatRecords(*storage, geometry, threads);
         return storage;
     }
 
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
-    Fans fans = findFans(mesh.triangles, topology, geometry, crease);
+    Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads);
     // The fold rule regroups the corners of folded fans by the smooth edges between them.
     computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
-                         crease);
+                         crease, threads);
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
     // once, not per face.
-    const std::vector<std::uint32_t> firstHalfEdge =
-        options.method == Method::BSpline ? firstHalfEdgeOfEdges(topology) : std::vector<std::uint32_t>{};
+    std::vector<std::uint32_t> firstBuilt;
+    if (options.method == Method::BSpline && !prepared) firstBuilt = firstHalfEdgeOfEdges(topology, threads);
+    const std::span<const std::uint32_t> firstHalfEdge = prepared ? prepared->firstHalfEdge : firstBuilt;
     if (options.method == Method::Cubic) {
         // The cubic's controls and corrections need the faces across each edge.
-        const CubicControls controls = computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, topology);
-        topology = {};
-        buildCubicRecords(*storage, fans, geometry, controls);
+        const CubicControls controls =
+            computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, topology, threads);
+        built = {};
+        buildCubicRecords(*storage, fans, geometry, controls, threads);
         return storage;
     }
-    topology = {};
+    built = {};
     switch (options.method) {
     case Method::Phong:
-        buildPhongRecords(*storage, fans, geometry);
+        buildPhongRecords(*storage, fans, geometry, threads);
         break;
     case Method::PN:
-        buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry);
+        buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry, threads);
         break;
     case Method::BSpline: {
         const std::vector<EdgeDetail> details = computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry,
-                                                                   firstHalfEdge, mesh.normals.empty());
-        buildBSplineRecords(*storage, fans, geometry, details);
+                                                                   firstHalfEdge, mesh.normals.empty(), threads);
+        buildBSplineRecords(*storage, fans, geometry, details, threads);
         break;
     }
     case Method::Flat:

@@ -1,0 +1,138 @@
+#pragma once
+// The build's parallel loops (Options::threads): a range cut into contiguous chunks, one thread
+// each. Determinism is the callers' rule, not this file's: every chunk writes its own elements,
+// and what chunks combine (a maximum, lists joined in chunk order) does not depend on where the
+// cuts fall, so a field is bit-identical for any thread count (docs/method.md, "The parallel
+// build").
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <span>
+#include <thread>
+#include <vector>
+
+namespace bsnormal::detail {
+
+/// Options::threads as a count: 0 means every hardware thread (1 where that is unknown).
+inline unsigned resolveThreads(unsigned requested) {
+    if (requested != 0) return requested;
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+/// Below this many items a chunk costs more to start than it saves.
+inline constexpr std::size_t kParallelGrain = 4096;
+
+/// How many chunks forEachChunk cuts `count` items into for `threads` threads (at least 1).
+inline std::size_t chunkCount(unsigned threads, std::size_t count, std::size_t grain = kParallelGrain) {
+    return std::max<std::size_t>(1, std::min<std::size_t>(threads, count / std::max<std::size_t>(grain, 1)));
+}
+
+/// The first item of chunk i of n over `count` items.
+inline std::size_t chunkBegin(std::size_t count, std::size_t i, std::size_t n) { return count / n * i + std::min(i, count % n); }
+
+/// Calls body(begin, end, chunk) for the chunkCount(threads, count, grain) chunks of [0, count),
+/// chunk 0 on the calling thread, and returns when all are done. An exception thrown by a chunk
+/// is rethrown here (the lowest chunk's) after every thread has joined.
+template <class Body>
+void forEachChunk(unsigned threads, std::size_t count, Body&& body, std::size_t grain = kParallelGrain) {
+    const std::size_t n = chunkCount(threads, count, grain);
+    if (n == 1) {
+        body(std::size_t(0), count, std::size_t(0));
+        return;
+    }
+    std::vector<std::exception_ptr> errors(n);
+    auto run = [&](std::size_t i) {
+        try {
+            body(chunkBegin(count, i, n), chunkBegin(count, i + 1, n), i);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(n - 1);
+    try {
+        for (std::size_t i = 1; i < n; ++i) pool.emplace_back(run, i);
+    } catch (...) {
+        for (std::thread& t : pool) t.join();  // no thread may outlive what its chunk reads
+        throw;
+    }
+    run(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+/// The lowest i in [0, count) with bad(i), or count if there is none: the same answer for any
+/// thread count (validation names the lowest culprit).
+template <class Bad>
+std::size_t findFirst(unsigned threads, std::size_t count, Bad&& bad) {
+    std::vector<std::size_t> first(chunkCount(threads, count), count);
+    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        for (std::size_t i = begin; i < end; ++i)
+            if (bad(i)) {
+                first[chunk] = i;
+                return;
+            }
+    });
+    return *std::min_element(first.begin(), first.end());
+}
+
+/// Stable counting sort of the items item(i), i in [0, count), by key(item) in [0, keyCount),
+/// chunk by chunk: each chunk counts its keys, the counts are summed key by key in chunk order,
+/// and each chunk scatters its items to their places, so the result (items grouped by key, in
+/// their input order within a key) is the one sequential sort's. `start`, if given, receives the
+/// first position of each key (keyCount + 1 entries).
+template <class Item, class Key>
+std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
+                                              Key key, std::vector<std::uint32_t>* start = nullptr) {
+    // Each chunk holds a count per key: a few chunks only, so that this stays O(V) in memory.
+    const unsigned sortThreads = std::min(threads, 8u);
+    const std::size_t n = chunkCount(sortThreads, count);
+    std::vector<std::vector<std::uint32_t>> offset(n);
+    forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::vector<std::uint32_t>& counts = offset[chunk];
+        counts.assign(keyCount, 0);
+        for (std::size_t i = begin; i < end; ++i) ++counts[key(item(i))];
+    });
+    if (start) start->resize(keyCount + 1);
+    std::uint32_t running = 0;
+    for (std::size_t k = 0; k < keyCount; ++k) {
+        if (start) (*start)[k] = running;
+        for (std::size_t chunk = 0; chunk < n; ++chunk) {
+            const std::uint32_t c = offset[chunk][k];
+            offset[chunk][k] = running;
+            running += c;
+        }
+    }
+    if (start) (*start)[keyCount] = running;
+    std::vector<std::uint32_t> sorted(count);
+    forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::vector<std::uint32_t>& next = offset[chunk];
+        for (std::size_t i = begin; i < end; ++i) {
+            const std::uint32_t x = item(i);
+            sorted[next[key(x)]++] = x;
+        }
+    });
+    return sorted;
+}
+
+/// stableCountingSort of a list of items.
+template <class Key>
+std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
+                                              std::size_t keyCount, Key key,
+                                              std::vector<std::uint32_t>* start = nullptr) {
+    return stableCountingSort(threads, items.size(), [items](std::size_t i) { return items[i]; }, keyCount, key, start);
+}
+
+/// The indices 0 .. count - 1 grouped by key(index) in [0, keyCount), increasing within a group;
+/// group k is sorted[start[k]] .. sorted[start[k + 1] - 1].
+template <class Key>
+std::vector<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
+                                      std::vector<std::uint32_t>& start) {
+    return stableCountingSort(threads, count, [](std::size_t i) { return static_cast<std::uint32_t>(i); }, keyCount, key,
+                              &start);
+}
+
+}  // namespace bsnormal::detail
