@@ -100,6 +100,7 @@ done
 check_test_count "$build"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
 "$build/benchmarks/bsnormal_benchmarks" --benchmark_filter='/faces:1000$' --benchmark_min_time=0.01 >/dev/null
+"$build/benchmarks/bsnormal_scale_benchmarks" --benchmark_filter='/faces:1000/' --benchmark_min_time=0.01 >/dev/null
 "$build/tools/bsn-report" --quick --out "$build/report-smoke.csv" 2>/dev/null
 test "$(wc -l < "$build/report-smoke.csv")" -gt 300 || { echo "check.sh: bsn-report --quick wrote too few rows" >&2; exit 1; }
 # The real assets: one mesh, few hits (header and 17 rows: Flat, then 4 regimes x 4 methods).
