@@ -41,10 +41,10 @@ struct Options {
     float creaseAngleDegrees = 180.0f;
     /// Threads the build may use: 1 builds on the calling thread alone; 0 uses every hardware
     /// thread (std::thread::hardware_concurrency()). The field is bit for bit the same for any
-    /// count, and so is what a bad input throws (docs/method.md, "The parallel build"). Only the
-    /// build uses them; they have all ended when build returns. A step with fewer than 8192 items
-    /// (corners, faces, edges or vertex normals) runs on the calling thread whatever the count:
-    /// a thread would cost more than it saves.
+    /// count, and so is what a bad input throws (docs/method.md, "The parallel build and
+    /// refits"). Only the build uses them; they have all ended when build returns. A step with
+    /// fewer than 8192 items (corners, faces, edges or vertex normals) runs on the calling thread
+    /// whatever the count: a thread would cost more than it saves.
     unsigned threads = 1;
 };
 

@@ -3,7 +3,7 @@
 // each. Determinism is the callers' rule, not this file's: every chunk writes its own elements,
 // and what chunks combine (a maximum, lists joined in chunk order) does not depend on where the
 // cuts fall, so a field is bit-identical for any thread count (docs/method.md, "The parallel
-// build").
+// build and refits").
 
 #include <algorithm>
 #include <cstddef>
