@@ -8,3 +8,4 @@
 #include <bsnormal/texture_derivatives.hpp>
 #include <bsnormal/options.hpp>
 #include <bsnormal/reflection.hpp>
+#include <bsnormal/topology.hpp>

@@ -59,6 +59,13 @@ struct Options {
     /// Default chosen by measurement (docs/method.md): joins texture seams of supplied normals,
     /// never a deliberate split of computed ones.
     SeamJoining seams = SeamJoining::SameNormals;
+    /// Threads the build may use: 1 builds on the calling thread alone; 0 uses every hardware
+    /// thread (std::thread::hardware_concurrency()). The field is bit for bit the same for any
+    /// count, and so is what a bad input throws (docs/method.md, "The parallel build and
+    /// refits"). Only the build uses them; they have all ended when build returns. A step with
+    /// fewer than 8192 items (corners, faces, edges or vertex normals) runs on the calling thread
+    /// whatever the count: a thread would cost more than it saves.
+    unsigned threads = 1;
 };
 
 /// One shading query for NormalField::evaluateNormals: the same arguments as evaluateNormal.

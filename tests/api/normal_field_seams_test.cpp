@@ -180,3 +180,27 @@ TEST_CASE("Seams: bad cases join as the welded mesh would, inconsistent winding 
     CHECK(joined.vertexNormal(0, 0) == joined.vertexNormal(1, 0));
     CHECK(apart.vertexNormal(0, 0) != apart.vertexNormal(1, 0));
 }
+
+// Joining depends on the positions, a Topology only on the triangles: a refit of a split mesh
+// must still give what a fresh build gives, with the seam joined (in any pose, on any threads).
+TEST_CASE("Seams: a refit and a parallel build of a split mesh give the fresh 1-thread build's field, seam joined",
+          "[seams][parallel]") {
+    const Mesh welded = suite::icosphere(4).mesh;
+    const Mesh split = splitAlong(welded, [&](std::uint32_t f) { return centroidX(welded, f) > 0.1; });
+    Mesh bent = split;
+    for (glm::vec3& p : bent.positions) p += glm::vec3(0.2f * p.y * p.y, 0.0f, 0.1f * p.x);
+    const Topology topology(split.triangles, split.positions.size());
+    for (const Mesh* pose : std::initializer_list<const Mesh*>{&split, &bent})
+        for (const Method method : test::kMethods)
+            for (const unsigned threads : {1u, 2u}) {
+                INFO(toString(method) << ", threads " << threads << (pose == &bent ? ", bent" : ", rest"));
+                Options options = with(method, kSamePositions);
+                const NormalField fresh = NormalField::build(pose->viewWithoutNormals(), options);
+                options.threads = threads;
+                CHECK(sameField(NormalField::build(pose->viewWithoutNormals(), options), fresh));
+                CHECK(sameField(NormalField::build(pose->viewWithoutNormals(), topology, options), fresh));
+            }
+    // And the seam is joined: the split sphere's field is the welded one's.
+    CHECK(sameField(NormalField::build(split.viewWithoutNormals(), topology, with(Method::BSpline, kSamePositions)),
+                    NormalField::build(welded.viewWithoutNormals(), with(Method::BSpline, kNone))));
+}
