@@ -36,6 +36,18 @@ void setRay(RTCRay& ray, const glm::vec3& origin, const glm::vec3& direction, fl
     ray.flags = 0;
 }
 
+// The closest hit along the ray in `scene` (hit.geomID is RTC_INVALID_GEOMETRY_ID for none).
+RTCRayHit closestHit(RTCScene scene, const glm::vec3& origin, const glm::vec3& direction) {
+    RTCRayHit rayHit;
+    setRay(rayHit.ray, origin, direction, kInfinity);
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene, &context, &rayHit);
+    return rayHit;
+}
+
 int threadCount(int requested) {
     if (requested > 0) return requested;
     return std::max(1, int(std::thread::hardware_concurrency()));
@@ -91,13 +103,7 @@ bool Tracer::occluded(const glm::vec3& origin, const glm::vec3& direction, float
 }
 
 glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
-    RTCRayHit rayHit;
-    setRay(rayHit.ray, ray.origin, ray.direction, kInfinity);
-    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    rtcIntersect1(rtcScene_, &context, &rayHit);
+    RTCRayHit rayHit = closestHit(rtcScene_, ray.origin, ray.direction);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return scene_.background;
 
     const TraceObject& object = objects_[rayHit.hit.geomID];
@@ -177,13 +183,7 @@ glm::vec3 Tracer::intensity(const Ray& ray, int depth, RayCounts* rays) const {
 }
 
 SurfaceHit Tracer::firstHit(const Ray& ray) const {
-    RTCRayHit rayHit;
-    setRay(rayHit.ray, ray.origin, ray.direction, kInfinity);
-    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    rtcIntersect1(rtcScene_, &context, &rayHit);
+    RTCRayHit rayHit = closestHit(rtcScene_, ray.origin, ray.direction);
     SurfaceHit hit;
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
     const TraceObject& object = objects_[rayHit.hit.geomID];
