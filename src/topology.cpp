@@ -1,21 +1,13 @@
 // Topology, the facade of build/pipeline.cpp's prepareTopology: what a refit reuses.
 
-#include <bsnormal/error.hpp>
 #include <bsnormal/topology.hpp>
 
 #include "build/pipeline.hpp"
 #include "common/parallel.hpp"
 
-#include <cstdint>
-#include <limits>
-#include <string>
-
 namespace bsnormal {
 
 Topology::Topology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
-    if (triangles.size() > std::numeric_limits<std::uint32_t>::max())
-        throw Error("bsnormal: the mesh has " + std::to_string(triangles.size()) +
-                    " triangles; at most 4294967295 are supported");
     prepared_ = std::make_shared<const detail::PreparedTopology>(
         detail::prepareTopology(triangles, vertexCount, detail::resolveThreads(threads)));
 }

@@ -27,7 +27,14 @@ std::string describe(const glm::vec3& v) {
 
 }  // namespace
 
+void validateTriangleCount(std::size_t count) {
+    // Face indices are 32-bit.
+    if (count > std::numeric_limits<std::uint32_t>::max())
+        fail("the mesh has " + std::to_string(count) + " triangles; at most 4294967295 are supported");
+}
+
 void validateTriangles(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
+    validateTriangleCount(triangles.size());
     const std::size_t t = findFirst(threads, triangles.size(), [&](std::size_t i) {
         const glm::uvec3& tri = triangles[i];
         return tri[0] >= vertexCount || tri[1] >= vertexCount || tri[2] >= vertexCount;
@@ -56,10 +63,8 @@ void validate(const MeshView& mesh, const Options& options, bool checkTriangles)
         fail("Options::creaseAngleDegrees must be in [0, 180], got " +
              std::to_string(options.creaseAngleDegrees));
 
-    // Face indices are 32-bit, and every index must be able to name a vertex.
-    if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max())
-        fail("the mesh has " + std::to_string(mesh.triangles.size()) +
-             " triangles; at most 4294967295 are supported");
+    // Before any triangle is read: every index must be able to name a vertex.
+    validateTriangleCount(mesh.triangles.size());
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
         fail("normals has " + std::to_string(mesh.normals.size()) + " entries but positions has " +
              std::to_string(mesh.positions.size()) + " (normals must be empty or one per vertex)");

@@ -15,8 +15,12 @@ namespace bsnormal::detail {
 /// `checkTriangles` false skips the triangles' indices (a refit checked them once).
 void validate(const MeshView& mesh, const Options& options, bool checkTriangles = true);
 
-/// The triangle part of validate: every index below vertexCount, else Error naming the lowest
-/// triangle. What a refit (bsnormal::Topology) checks once for all its builds.
+/// Error when there are more triangles than 32-bit face indices can name (2^32 - 1).
+void validateTriangleCount(std::size_t count);
+
+/// The triangle part of validate: their count (validateTriangleCount), every index below
+/// vertexCount, else Error naming the lowest triangle. What a refit (bsnormal::Topology) checks
+/// once for all its builds.
 void validateTriangles(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads);
 
 }  // namespace bsnormal::detail

@@ -10,7 +10,6 @@
 #include "build/7_face_records.hpp"
 #include "common/parallel.hpp"
 
-#include <algorithm>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -47,11 +46,10 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
         join ? joinSeams(caller.positions, caller.triangles, caller.normals) : std::vector<glm::uvec3>{};
     const MeshView mesh{caller.positions, joined.empty() ? caller.triangles : std::span<const glm::uvec3>(joined),
                         caller.normals};
-    // A prepared topology is the caller's triangles'. Where joining renamed vertices, the edges are
-    // others, found from the positions: they are built here (the refit is no faster then, and its
-    // field still the fresh build's).
-    const bool renamed = !joined.empty() && !std::equal(joined.begin(), joined.end(), caller.triangles.begin());
-    const PreparedTopology* prepared = renamed ? nullptr : given;
+    // A prepared topology is the caller's triangles'. Where joining renamed vertices (joinSeams
+    // returns triangles only then), the edges are others, found from the positions: they are built
+    // here (the refit is no faster then, and its field still the fresh build's).
+    const PreparedTopology* prepared = joined.empty() ? given : nullptr;
 
     auto storage = std::make_unique<FieldStorage>();
     storage->method = options.method;

@@ -61,6 +61,9 @@ TEST_CASE("build: 2^32 triangles are rejected before any is read", "[bad input]"
     const std::vector<glm::vec3> positions{{0, 0, 0}};
     CHECK_THROWS_WITH(NormalField::build({positions, triangles}),
                       Contains("4294967296 triangles") && Contains("at most 4294967295"));
+    // The same check, first, where a refit's Topology is made.
+    CHECK_THROWS_WITH(Topology(triangles, positions.size()),
+                      Contains("4294967296 triangles") && Contains("at most 4294967295"));
     munmap(memory, bytes);
 }
 
