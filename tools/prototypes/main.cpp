@@ -4,13 +4,19 @@
 // Two regimes: "angle" (vertex normals computed by the library, angle-weighted) and "baked" (the
 // *_baked.obj file's normals). Beside the prototypes it measures the library's Phong, PN and
 // BSpline on the same hits. One CSV row per mesh x regime x construction; scripts/report-prototypes.sh
-// turns them into docs/generated/prototypes.md.
+// turns them into docs/generated/prototypes.md. With --analytic, the analytic suite instead
+// (tools/suite/families.hpp, the four regimes of bsn-report): one row per surface x resolution x
+// regime x construction, beside the library's Phong, PN, BSpline and Cubic.
 //
 //   bsn-prototypes [--data DIR] [--hits N] [--seed S] [--only NAME] [--variants a,b,...] [--out FILE.csv]
+//   bsn-prototypes --analytic [--hits N] [--only FAMILY] [--variants a,b,...] [--out FILE.csv]
 
 #include <bsnormal/bsnormal.hpp>
 
+#include "families.hpp"
+#include "metrics.hpp"
 #include "prototypes.hpp"
+#include "regimes.hpp"
 #include "real_assets.hpp"
 
 #include <glm/geometric.hpp>
@@ -23,6 +29,7 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -86,6 +93,52 @@ Figures measure(const Mesh& mesh, const suite::Evaluator& evaluate, const suite:
     return r;
 }
 
+// The analytic suite: every family whose name contains `only` (all when empty), both resolutions,
+// every regime; error as bsn-report measures it (suite::angularError, all hits of the smooth part),
+// kink over the smooth edges.
+void runAnalytic(std::FILE* out, const std::vector<prototypes::Variant>& variants, std::size_t hitCount,
+                 const std::string& only) {
+    std::fprintf(out, "family,surface,level,faces,regime,construction,mean_deg,p95_deg,max_deg,kink,truth_kink,fit_residual_median,inconsistency_median\n");
+    for (const suite::Family& family : suite::analyticFamilies()) {
+        if (!only.empty() && family.name.find(only) == std::string::npos) continue;
+        for (int level = 0; level < 2; ++level) {
+            const suite::Surface surface = family.at(level);
+            const Mesh& mesh = surface.mesh;
+            const auto hits = suite::sampleHits(mesh, surface.smoothFaces, hitCount, 1 + level);
+            const auto truths = suite::truthAt(hits, surface.trueNormal);
+            const auto edges = suite::smoothEdges(mesh, surface.smoothFaces, surface.creaseAngleDegrees);
+            const double truthKink = suite::crossEdgeKink(mesh, edges, surface.trueNormal);
+            for (const suite::Regime& regime : suite::kRegimes) {
+                const MeshView view = regime.supplied ? mesh.view() : mesh.viewWithoutNormals();
+                const Options base{Method::PN, regime.weighting, surface.creaseAngleDegrees};
+                const NormalField libPN = NormalField::build(view, base);
+                auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual,
+                               double inconsistency = 0.0) {
+                    const suite::ErrorStats e = suite::angularError(hits, evaluate, truths);
+                    std::fprintf(out, "%s,%s,%d,%zu,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g\n", family.name.c_str(),
+                                 surface.name.c_str(), level, mesh.triangles.size(), regime.name, construction.c_str(),
+                                 e.mean, e.p95, e.max, suite::crossEdgeKink(mesh, edges, evaluate), truthKink, residual,
+                                 inconsistency);
+                    std::fflush(out);
+                };
+                for (const auto& [label, method] : {std::pair{"lib-phong", Method::Phong}, {"lib-pn", Method::PN},
+                                                    {"lib-bspline", Method::BSpline}, {"lib-cubic", Method::Cubic}}) {
+                    Options o = base;
+                    o.method = method;
+                    const NormalField field = NormalField::build(view, o);
+                    row(label, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }, 0.0);
+                }
+                for (const prototypes::Variant& v : variants) {
+                    const prototypes::PrototypeField field(mesh, libPN, v);
+                    row(v.name, [&](std::uint32_t f, glm::vec2 b) { return glm::vec3(field.evaluate(f, glm::dvec2(b))); },
+                        field.medianFitResidual(), field.medianInconsistency());
+                }
+            }
+            std::fprintf(stderr, "bsn-prototypes: %s\n", surface.name.c_str());
+        }
+    }
+}
+
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
     std::stringstream in(s);
@@ -101,6 +154,7 @@ int main(int argc, char** argv) {
     std::size_t hitCount = 100000;
     std::uint64_t seed = 1;
     std::string only, variantList;
+    bool analytic = false;
     const char* outPath = "prototypes.csv";
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -110,10 +164,12 @@ int main(int argc, char** argv) {
         else if (arg == "--only" && i + 1 < argc) only = argv[++i];
         else if (arg == "--variants" && i + 1 < argc) variantList = argv[++i];
         else if (arg == "--out" && i + 1 < argc) outPath = argv[++i];
+        else if (arg == "--analytic") analytic = true;
         else {
             std::printf("usage: bsn-prototypes [--data DIR (default: data)] [--hits N (default 100000)] [--seed S (default 1)]\n"
                         "                      [--only NAME (a family, e.g. spot, or a mesh, e.g. spot_500)]\n"
-                        "                      [--variants a,b,... (default: all; see --list)] [--out FILE.csv (default prototypes.csv)]\n"
+                        "                      [--variants a,b,... (default: all; see --list; x:key=value;... a variant of the library's Cubic, see prototypes.hpp)] [--out FILE.csv (default prototypes.csv)]\n"
+                        "       bsn-prototypes --analytic [--hits N] [--only FAMILY (part of its name)] [--variants ...] [--out FILE.csv]\n"
                         "       bsn-prototypes --list\n");
             if (arg == "--list") {
                 for (const prototypes::Variant& v : prototypes::standardVariants()) std::printf("%s\n", v.name.c_str());
@@ -125,14 +181,28 @@ int main(int argc, char** argv) {
     std::vector<prototypes::Variant> variants;
     for (const prototypes::Variant& v : prototypes::standardVariants())
         if (variantList.empty() || std::ranges::count(split(variantList), v.name)) variants.push_back(v);
+    for (const std::string& name : split(variantList))
+        if (name.starts_with("x:")) {
+            std::optional<prototypes::Variant> v = prototypes::parseVariant(name);
+            if (!v) {
+                std::fprintf(stderr, "bsn-prototypes: cannot read variant %s\n", name.c_str());
+                return 2;
+            }
+            variants.push_back(*v);
+        }
 
     std::FILE* out = std::fopen(outPath, "w");
     if (!out) {
         std::fprintf(stderr, "bsn-prototypes: cannot write %s\n", outPath);
         return 1;
     }
+    if (analytic) {
+        runAnalytic(out, variants, hitCount, only);
+        std::fclose(out);
+        return 0;
+    }
     std::fprintf(out, "family,mesh,faces,crease_deg,regime,construction,clean,mean_deg,p95_deg,p99_deg,max_deg,kink,"
-                      "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual,c0_raw_deg\n");
+                      "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual,c0_raw_deg,fit_residual_median,inconsistency_median\n");
     try {
         for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
             if (!family.selected(only)) continue;
@@ -168,10 +238,11 @@ int main(int argc, char** argv) {
                                     }
                                     raw = std::max(raw, degreesBetween(side[0], side[1]));
                                 }
-                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3g,%.3g,%.4g,%.3g\n",
+                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3g,%.3g,%.4g,%.3g,%.4g,%.4g\n",
                                      family.name.c_str(), name.c_str(), m.triangles.size(), double(family.creaseDegrees),
                                      baked ? "baked" : "angle", construction.c_str(), sample.clean, r.mean, r.p95, r.p99,
-                                     r.max, r.kink, r.c0, r.corner, r.vsLibPN, residual, raw);
+                                     r.max, r.kink, r.c0, r.corner, r.vsLibPN, residual, raw,
+                                     proto ? proto->medianFitResidual() : 0.0, proto ? proto->medianInconsistency() : 0.0);
                         std::fflush(out);
                     };
                     for (const auto& [label, method] :

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -107,6 +109,35 @@ std::vector<Variant> standardVariants() {
         adaptive.spreadDegrees[1] = 25.0;
         v.push_back({"hpnj-g-sym-half-cadapt25n", Base::Hermite, Correction::Average, adaptive});
     }
+    {
+        // The library's Cubic: cadapt25 with the gated midpoint shift and kink target (docs/method.md,
+        // 10), the kink target alone, and three constructions the analytic suite's losses were
+        // measured with (docs/prototypes.md, 7): the affine fit without the correction, the fit of
+        // the normals' differences, and the vertex bump. Other combinations: x:... (parseVariant).
+        FitOptions cubic = symHalf;
+        cubic.adaptiveStep = 0.25;
+        cubic.kinkTarget = 1.0;
+        v.push_back({"hpnj-g-sym-half-cadapt25-kt", Base::Hermite, Correction::Average, cubic});
+        cubic.kinkGate = 0.2;
+        cubic.midpoint = 1.0;
+        cubic.midGate = 0.25;
+        v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg", Base::Hermite, Correction::Average, cubic});
+        FitOptions affine = symHalf;
+        affine.adaptiveStep = 0.25;
+        affine.constantAlpha = 1.0;
+        affine.affine = true;
+        v.push_back({"hpnj-sym-aff-cadapt25", Base::Hermite, Correction::None, affine});
+        FitOptions difference = symHalf;
+        difference.adaptiveStep = 0.25;
+        difference.constantAlpha = 1.0;
+        difference.fitNormalDifference = true;
+        difference.keepPNNormalPart = true;
+        v.push_back({"hpnj-g-sym-nd-pnn-cadapt25", Base::Hermite, Correction::Average, difference});
+        FitOptions bump = symHalf;
+        bump.adaptiveStep = 0.25;
+        bump.vertexBump = 0.5;
+        v.push_back({"hpnj-g-sym-half-cadapt25-vb50", Base::Hermite, Correction::Average, bump});
+    }
     FitOptions vblend;
     vblend.blendResidual = 0.5;
     vblend.blendPerVertex = true;
@@ -121,6 +152,48 @@ std::vector<Variant> standardVariants() {
     both.robustCos = 0.5;
     both.blendResidual = 0.25;
     v.push_back({"hpnj-g-robust60-blend25", Base::Hermite, Correction::Average, both});
+    return v;
+}
+
+std::optional<Variant> parseVariant(const std::string& name) {
+    if (!name.starts_with("x:")) return std::nullopt;
+    Variant v{name, Base::Hermite, Correction::Average, {}};
+    v.fit.symmetric = true;
+    v.fit.constantAlpha = 0.5;
+    v.fit.adaptiveStep = 0.25;
+    std::size_t at = 2;
+    while (at < name.size()) {
+        const std::size_t end = std::min(name.find(';', at), name.size());
+        const std::string item = name.substr(at, end - at);
+        at = end + 1;
+        if (item.empty()) continue;
+        const std::size_t eq = item.find('=');
+        const std::string key = item.substr(0, eq);
+        double x = 1.0;
+        if (eq != std::string::npos) {
+            char* stop = nullptr;
+            x = std::strtod(item.c_str() + eq + 1, &stop);
+            if (stop == item.c_str() + eq + 1 || *stop != '\0') return std::nullopt;
+        }
+        if (key == "alpha") v.fit.constantAlpha = x;
+        else if (key == "kink") v.fit.kinkTarget = x;
+        else if (key == "kgate") v.fit.kinkGate = x;
+        else if (key == "mid") v.fit.midpoint = x;
+        else if (key == "mgate") v.fit.midGate = x;
+        else if (key == "open") v.fit.openAlpha = x;
+        else if (key == "pnn") v.fit.keepPNNormalPart = x != 0.0;
+        else if (key == "nd") v.fit.fitNormalDifference = x != 0.0;
+        else if (key == "affine") v.fit.affine = x != 0.0;
+        else if (key == "corr") v.fit.correctionStrength = x;
+        else if (key == "corner") v.fit.cornerCorrection = x;
+        else if (key == "c") v.fit.centreStep = x;
+        else if (key == "cadapt") v.fit.adaptiveStep = x;
+        else if (key == "bump") v.fit.vertexBump = x;
+        else if (key == "radius") v.fit.bumpRadius = x;
+        else if (key == "cgate") v.fit.coneGate = x;
+        else if (key == "none") v.correction = Correction::None;
+        else return std::nullopt;
+    }
     return v;
 }
 
@@ -202,8 +275,13 @@ glm::dvec3 quadraticAlong(const glm::dvec3 v[3], double t) {
 
 glm::dvec3 cross3(const PrototypeField::Face& f) { return glm::cross(f.p[1] - f.p[0], f.p[2] - f.p[0]); }
 
+// The smallest PN step |d| whose relative residual counts in a group's root mean square: below,
+// d is the float rounding of two equal normals (the library's kCubicSmallestStep).
+constexpr double kSmallestStep = 1e-6;
+
 struct Row {
     glm::dvec3 e, d;  // edge vector from the vertex, PN's derivative 2 (m - n_i) along it
+    glm::dvec3 target;  // what the fit takes e to (d, or n_j - n_i)
     double weight;
     int group;
 };
@@ -222,6 +300,27 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         const glm::dvec3 cr = glm::cross(F.p[1] - F.p[0], F.p[2] - F.p[0]);
         const double l = glm::length(cr);
         F.normal = l > 0.0 ? cr / l : glm::normalize(F.n[0] + F.n[1] + F.n[2]);
+    }
+    if (variant.fit.vertexBump > 0.0) {
+        // The vertex bump: the construction runs on corner normals moved by the affine fit's
+        // constant term; each corner's difference returns as a bump of the distance to the vertex.
+        Variant probe;
+        probe.base = Base::Hermite;
+        probe.fit.symmetric = true;
+        probe.fit.affine = true;
+        probe.fit.constantAlpha = 1.0;
+        const PrototypeField pre(mesh, corners, probe);
+        bump_.assign(3 * faceCount, glm::dvec3(0.0));
+        bumpRadius2_.assign(3 * faceCount, 0.0);
+        for (std::uint32_t f = 0; f < faceCount; ++f)
+            for (int k = 0; k < 3; ++k) {
+                const glm::dvec3 original = faces_[f].n[k];
+                const glm::dvec3 moved = original + variant.fit.vertexBump * pre.cornerOffset_[3 * f + k];
+                const double l = glm::length(moved);
+                if (!(l > 1e-12)) continue;
+                faces_[f].n[k] = moved / l;
+                bump_[3 * f + k] = original - faces_[f].n[k];
+            }
     }
 
     // Undirected edges (vertex pair) -> the (face, edge) sides that use them.
@@ -289,14 +388,37 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                 group[3 * f + k] = it->second;
             }
     }
+    if (!bump_.empty()) {
+        // The bump's radius: its group's smallest height (vertex to the opposite edge's line) times
+        // bumpRadius, so that a bump is zero, with zero derivative, on the faces' far edges.
+        std::vector<double> smallest(groupNormal.size(), std::numeric_limits<double>::infinity());
+        for (std::uint32_t f = 0; f < faceCount; ++f) {
+            const Face& F = faces_[f];
+            const double twice = glm::length(glm::cross(F.p[1] - F.p[0], F.p[2] - F.p[0]));
+            for (int k = 0; k < 3; ++k) {
+                const double base = glm::length(F.p[(k + 2) % 3] - F.p[(k + 1) % 3]);
+                const double h = base > 0.0 ? twice / base : 0.0;
+                double& s = smallest[std::size_t(group[3 * f + k])];
+                s = std::min(s, h);
+            }
+        }
+        for (std::size_t c = 0; c < 3 * faceCount; ++c) {
+            const double r = variant.fit.bumpRadius * smallest[std::size_t(group[c])];
+            bumpRadius2_[c] = std::isfinite(r) ? r * r : 0.0;
+            if (!(bumpRadius2_[c] > 0.0)) bump_[c] = glm::dvec3(0.0);
+        }
+    }
 
     // The Jacobian fit: J_i e ~ 2 (m_ij - n_i) over the group's one-ring, weights 1 / |e|^2 (each
     // face contributes both its edges at the corner, half each), plus normalWeight (J n_i ~ 0).
     const bool needJ = variant.base == Base::Hermite || variant.correction == Correction::Jacobian;
     std::vector<glm::dmat3> jacobian(groupNormal.size(), glm::dmat3(0.0));
+    std::vector<glm::dvec3> offset(groupNormal.size(), glm::dvec3(0.0));  // the affine fit's constant term
+    std::vector<double> groupCone(groupNormal.size(), 0.0);                 // |offset| / typical |S e|
     std::vector<Row> rows;
     std::vector<std::size_t> rowOf(6 * faceCount);
     std::vector<double> groupResidual;  // (face, corner, 0: edge to k+1, 1: edge to k+2)
+    std::vector<bool> openGroup(groupNormal.size(), false);  // a group with an edge not joined
     if (needJ) {
         const FitOptions& o = variant.fit;
         auto s = [&](double c) {
@@ -312,12 +434,14 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const int edge = side == 0 ? k : (k + 2) % 3;  // face edge joining corners k and j
                     const glm::dvec3 e = F.p[j] - F.p[k];
                     const glm::dvec3 d = 2.0 * (midEdgeNormal(F.p[k], F.n[k], F.p[j], F.n[j]) - F.n[k]);
+                    const glm::dvec3 target = o.fitNormalDifference ? F.n[j] - F.n[k] : d;
                     double weight = 0.5 / glm::dot(e, e);
                     weight *= s(glm::dot(F.normal, F.n[k]));
                     const auto [g, kg] = across(f, edge);
                     if (g >= 0) weight *= s(glm::dot(faces_[std::size_t(g)].normal, F.n[k]));
                     rowOf[6 * f + 2 * k + side] = rows.size();
-                    rows.push_back({e, d, weight, group[3 * f + k]});
+                    rows.push_back({e, d, target, weight, group[3 * f + k]});
+                    if (joinedAcross(f, edge).first < 0) openGroup[std::size_t(group[3 * f + k])] = true;
                 }
         }
         std::vector<glm::dmat3> A(groupNormal.size(), glm::dmat3(0.0)), B(groupNormal.size(), glm::dmat3(0.0));
@@ -334,16 +458,59 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
             total[r.group] += r.weight * glm::dot(r.e, r.e);
             if (!variant.fit.symmetric) {
                 A[r.group] += r.weight * glm::outerProduct(r.e, r.e);
-                B[r.group] += r.weight * glm::outerProduct(r.d, r.e);
+                B[r.group] += r.weight * glm::outerProduct(r.target, r.e);
             } else {
                 const double x1 = glm::dot(r.e, t1[r.group]), x2 = glm::dot(r.e, t2[r.group]);
-                const double y1 = glm::dot(r.d, t1[r.group]), y2 = glm::dot(r.d, t2[r.group]);
+                const double y1 = glm::dot(r.target, t1[r.group]), y2 = glm::dot(r.target, t2[r.group]);
                 const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
                 A[r.group] += r.weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
                 B[r.group][0] += r.weight * (y1 * r1 + y2 * r2);  // the right-hand side, in column 0
             }
         }
-        for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+        if (variant.fit.affine) {
+            // The affine symmetric fit: unknowns (a, b, c, p, q), d ~ S e + p t1 + q t2.
+            using M5 = std::array<std::array<double, 6>, 5>;  // the normal equations, right-hand side in column 5
+            std::vector<M5> N(groupNormal.size(), M5{});
+            std::vector<double> plain(groupNormal.size(), 0.0);
+            for (const Row& r : rows) {
+                const int g = r.group;
+                const double x1 = glm::dot(r.e, t1[g]), x2 = glm::dot(r.e, t2[g]);
+                const double y1 = glm::dot(r.target, t1[g]), y2 = glm::dot(r.target, t2[g]);
+                const double r1[5] = {x1, x2, 0.0, 1.0, 0.0}, r2[5] = {0.0, x1, x2, 0.0, 1.0};
+                for (int i = 0; i < 5; ++i) {
+                    for (int j = 0; j < 5; ++j) N[g][i][j] += r.weight * (r1[i] * r1[j] + r2[i] * r2[j]);
+                    N[g][i][5] += r.weight * (r1[i] * y1 + r2[i] * y2);
+                }
+                plain[g] += r.weight;
+            }
+            for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+                if (!(total[g] > 1e-9)) continue;
+                M5 m = N[g];
+                for (int i = 0; i < 3; ++i) m[i][i] += 1e-9;
+                for (int i = 3; i < 5; ++i) m[i][i] += variant.fit.affineRidge * plain[g] + 1e-12;
+                bool ok = true;
+                for (int c = 0; c < 5 && ok; ++c) {
+                    int best = c;
+                    for (int r = c + 1; r < 5; ++r)
+                        if (std::abs(m[r][c]) > std::abs(m[best][c])) best = r;
+                    std::swap(m[c], m[best]);
+                    if (!(std::abs(m[c][c]) > 0.0)) ok = false;
+                    for (int r = 0; r < 5 && ok; ++r) {
+                        if (r == c) continue;
+                        const double f = m[r][c] / m[c][c];
+                        for (int k = c; k < 6; ++k) m[r][k] -= f * m[c][k];
+                    }
+                }
+                if (!ok) continue;
+                double x[5];
+                for (int i = 0; i < 5; ++i) x[i] = m[i][5] / m[i][i];
+                jacobian[g] = x[0] * glm::outerProduct(t1[g], t1[g]) +
+                              x[1] * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+                              x[2] * glm::outerProduct(t2[g], t2[g]);
+                offset[g] = x[3] * t1[g] + x[4] * t2[g];
+            }
+        }
+        for (std::size_t g = 0; g < groupNormal.size() && !variant.fit.affine; ++g) {
             if (!(total[g] > 1e-9)) continue;  // every edge dropped: J = 0 (the blend then falls back to PN)
             const glm::dvec3& n = groupNormal[g];
             if (!variant.fit.symmetric) {
@@ -361,19 +528,56 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         std::vector<double> groupSquares(groupNormal.size(), 0.0);
         std::vector<int> groupRows(groupNormal.size(), 0);
         for (const Row& r : rows) {
-            const double l = glm::length(r.d);
+            const double l = glm::length(r.target);
             if (l > 1e-12) {
-                const double rho = glm::length(jacobian[r.group] * r.e - r.d) / l;
+                const double rho = glm::length(jacobian[r.group] * r.e + offset[r.group] - r.target) / l;
                 sum += rho;
                 ++count;
-                groupSquares[r.group] += rho * rho;
-                ++groupRows[r.group];
+                // A step at the float rounding of the normals (parallel ends) says nothing of the fit.
+                if (l > kSmallestStep) {
+                    groupSquares[r.group] += rho * rho;
+                    ++groupRows[r.group];
+                }
             }
         }
         meanResidual_ = count ? sum / double(count) : 0.0;
+        cornerOffset_.resize(3 * faceCount);
+        for (std::size_t c = 0; c < 3 * faceCount; ++c) cornerOffset_[c] = offset[std::size_t(group[c])];
+        if (variant.fit.affine) {
+            // Each group's inconsistency: the constant term against the typical linear step.
+            std::vector<double> squares(groupNormal.size(), 0.0);
+            std::vector<int> counts(groupNormal.size(), 0);
+            for (const Row& r : rows) {
+                const glm::dvec3 je = jacobian[r.group] * r.e;
+                squares[r.group] += glm::dot(je, je);
+                ++counts[r.group];
+            }
+            std::vector<double> all;
+            for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+                const double typical = counts[g] ? std::sqrt(squares[g] / counts[g]) : 0.0;
+                groupCone[g] = typical > 1e-12 ? glm::length(offset[g]) / typical : 0.0;
+                all.push_back(groupCone[g]);
+            }
+            if (!all.empty()) {
+                std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
+                medianCone_ = all[all.size() / 2];
+            }
+        }
+        {
+            std::vector<double> rhos;
+            for (const Row& r : rows) {
+                const double l = glm::length(r.target);
+                if (l > 1e-12) rhos.push_back(glm::length(jacobian[r.group] * r.e + offset[r.group] - r.target) / l);
+            }
+            if (!rhos.empty()) {
+                std::nth_element(rhos.begin(), rhos.begin() + std::ptrdiff_t(rhos.size() / 2), rhos.end());
+                medianResidual_ = rhos[rhos.size() / 2];
+            }
+        }
         groupResidual.resize(groupNormal.size());
         for (std::size_t g = 0; g < groupNormal.size(); ++g)
             groupResidual[g] = groupRows[g] ? std::sqrt(groupSquares[g] / groupRows[g]) : 0.0;
+
     }
 
     // The base: PN degree-elevated, or the Hermite controls.
@@ -386,7 +590,8 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
             e[k] = 3;
             F.c[cubicIndex(e[0], e[1], e[2])] = F.n[k];
         }
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec3 pnStep[2], ownStep[2];  // per end of edge k: PN's derivative, the control's
             for (int side = 0; side < 2; ++side) {
                 // Control on edge k next to corner a (k, or k + 1), toward corner b.
                 const int a = side == 0 ? k : (k + 1) % 3, b = side == 0 ? (k + 1) % 3 : k;
@@ -397,7 +602,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const int rowSide = b == (a + 1) % 3 ? 0 : 1;
                     const Row& r = rows[rowOf[6 * f + 2 * a + rowSide]];
                     const glm::dvec3& n = F.n[a];
-                    const glm::dvec3 je = jacobian[r.group] * r.e;
+                    const glm::dvec3 je = jacobian[r.group] * r.e + offset[r.group];
                     const glm::dvec3 tangent = je - glm::dot(je, n) * n;
                     double alpha = 1.0;
                     if (variant.fit.constantAlpha >= 0.0) {
@@ -411,13 +616,38 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                         alpha = 1.0 / (1.0 + q * q);
                     }
                     if (variant.fit.foldGuardsBlend) alpha *= keep(f, k);
-                    control = n + (alpha * tangent + (1.0 - alpha) * r.d) / 3.0;
+                    if (variant.fit.openAlpha >= 0.0 && openGroup[std::size_t(r.group)]) alpha = variant.fit.openAlpha;
+                    glm::dvec3 step = alpha * tangent + (1.0 - alpha) * r.d;
+                    if (variant.fit.keepPNNormalPart) step += alpha * glm::dot(r.d, n) * n;
+                    control = n + step / 3.0;
+                    pnStep[side] = r.d;
+                    ownStep[side] = step;
                 }
                 int e[3] = {0, 0, 0};
                 e[a] = 2;
                 e[b] = 1;
                 F.c[cubicIndex(e[0], e[1], e[2])] = control;
             }
+            if (variant.base == Base::Hermite && variant.fit.midpoint > 0.0) {
+                // Both ends' steps shifted by the same vector so that the edge's midpoint moves
+                // toward PN's: the sum of the two steps toward the sum of PN's.
+                double amount = variant.fit.midpoint;
+                if (variant.fit.midGate > 0.0) {
+                    const double rho = std::max(groupResidual[std::size_t(group[3 * f + k])],
+                                                groupResidual[std::size_t(group[3 * f + (k + 1) % 3])]) /
+                                       variant.fit.midGate;
+                    amount /= 1.0 + rho * rho;
+                }
+                const glm::dvec3 shift = amount * 0.5 * ((pnStep[0] + pnStep[1]) - (ownStep[0] + ownStep[1])) / 3.0;
+                for (int side = 0; side < 2; ++side) {
+                    const int a = side == 0 ? k : (k + 1) % 3, b = side == 0 ? (k + 1) % 3 : k;
+                    int e[3] = {0, 0, 0};
+                    e[a] = 2;
+                    e[b] = 1;
+                    F.c[cubicIndex(e[0], e[1], e[2])] += shift;
+                }
+            }
+        }
         if (variant.base == Base::PN) {
             F.c[9] = (m[0] + m[1] + m[2]) / 3.0;
         } else {
@@ -485,13 +715,34 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                         const double rf = reliability(F), rg = reliability(G);
                         const glm::dvec3 dg = directional(G, wg, ug);
                         delta = (rf * df - rg * dg) / (rf + rg) - df;
+                        if (variant.fit.kinkTarget != 0.0) {
+                            // The sum of the two cross derivatives the fitted maps predict (not 0:
+                            // the faces fold), interpolated along the edge.
+                            const glm::dvec3 both = uf + ug;
+                            const glm::dvec3 K = (1.0 - t) * (jacobian[group[3 * f + k]] * both) +
+                                                 t * (jacobian[group[3 * f + k1]] * both);
+                            double gate = 1.0;
+                            if (variant.fit.kinkGate > 0.0) {
+                                const double rho = std::max(groupResidual[std::size_t(group[3 * f + k])],
+                                                            groupResidual[std::size_t(group[3 * f + k1])]) /
+                                                   variant.fit.kinkGate;
+                                gate = 1.0 / (1.0 + rho * rho);
+                            }
+                            delta += 0.5 * variant.fit.kinkTarget * gate * K;
+                        }
                     } else {
                         const glm::dvec3 cross = 0.5 * (uf - ug);
                         const glm::dvec3 target = (1.0 - t) * (jacobian[group[3 * f + k]] * cross) +
                                                   t * (jacobian[group[3 * f + k1]] * cross);
                         delta = target - df;
                     }
-                    F.v[k][s] = (variant.fit.foldGuardsCorrection ? keep(f, k) : 1.0) * height * delta;
+                    double strength = variant.fit.correctionStrength;
+                    if (variant.fit.coneGate > 0.0) {
+                        const double z = std::max(groupCone[group[3 * f + k]], groupCone[group[3 * f + k1]]) / variant.fit.coneGate;
+                        strength /= 1.0 + z * z;
+                    }
+                    if (s != 1) strength *= variant.fit.cornerCorrection;
+                    F.v[k][s] = strength * (variant.fit.foldGuardsCorrection ? keep(f, k) : 1.0) * height * delta;
                 }
                 F.corrected = true;
             }
@@ -502,7 +753,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
 glm::dvec3 PrototypeField::evaluateRaw(std::uint32_t face, glm::dvec2 b) const {
     const Face& F = faces_[face];
     const double w[3] = {1.0 - b.x - b.y, b.x, b.y};
-    glm::dvec3 n = cubicValue(F.c, w);
+    glm::dvec3 n = cubicValue(F.c, w) + bumpAt(face, w);
     if (F.corrected) {
         // E = sum_k omega_k lambda_k V_k(t_k): omega_k = a_k^2 / sum a_j^2 with a_k = w_k w_{k+1},
         // lambda_k = w_{k+2}, t_k = w_{k+1} / (w_k + w_{k+1}). Zero on every edge and at the corners.
@@ -519,6 +770,21 @@ glm::dvec3 PrototypeField::evaluateRaw(std::uint32_t face, glm::dvec2 b) const {
                 const double t = along > 0.0 ? w[(k + 1) % 3] / along : 0.5;
                 n += (a2[k] / sum) * w[(k + 2) % 3] * quadraticAlong(F.v[k], t);
             }
+    }
+    return n;
+}
+
+glm::dvec3 PrototypeField::bumpAt(std::uint32_t face, const double w[3]) const {
+    if (bump_.empty()) return glm::dvec3(0.0);
+    const Face& F = faces_[face];
+    const glm::dvec3 x = w[0] * F.p[0] + w[1] * F.p[1] + w[2] * F.p[2];
+    glm::dvec3 n(0.0);
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t c = 3 * std::size_t(face) + std::size_t(k);
+        if (!(bumpRadius2_[c] > 0.0)) continue;
+        const glm::dvec3 r = x - F.p[k];
+        const double s = 1.0 - glm::dot(r, r) / bumpRadius2_[c];
+        if (s > 0.0) n += (s * s) * bump_[c];
     }
     return n;
 }

@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -72,6 +73,44 @@ struct FitOptions {
     /// angle between the face's corner normals grows from spreadDegrees[0] to spreadDegrees[1].
     double adaptiveStep = -1.0;
     double spreadDegrees[2] = {15.0, 45.0};
+    /// What the fit's map S takes each edge e to: PN's derivative 2 (m - n_i) (false), or the
+    /// difference of the end normals n_j - n_i (true), tangent parts only in the symmetric fit.
+    bool fitNormalDifference = false;
+    /// The normal part (along n_i) of the edge control's derivative: (1 - a) times PN's (false), or
+    /// all of PN's whatever a (true).
+    bool keepPNNormalPart = false;
+    /// In [0, 1]: both controls of an edge move by the same vector so that the sum of the edge's
+    /// two end steps goes this far toward the sum of PN's (1: the edge's midpoint is PN's).
+    double midpoint = 0.0;
+    /// With midpoint: an edge's shift times 1 / (1 + (rho / midGate)^2), rho the larger of its
+    /// ends' root mean square relative fit residual; 0: no gate.
+    double midGate = 0.0;
+    /// >= 0: the blend a at the ends whose group has an edge that is not joined (a boundary, a
+    /// crease), whatever constantAlpha; < 0: unused.
+    double openAlpha = -1.0;
+    /// The symmetric fit with a constant term: d ~ S e + o, o a tangent vector (5 unknowns; o
+    /// ridge-regularized by affineRidge times the rows' total weight). The edge step uses S e + o.
+    bool affine = false;
+    double affineRidge = 1e-6;
+    /// Correction::Average: the two cross derivatives' target sum is kinkTarget times what the
+    /// fitted maps S (linear part) give for u_f + u_g, interpolated along the edge (0: opposite).
+    double kinkTarget = 0.0;
+    /// The correction times this (1: full).
+    double correctionStrength = 1.0;
+    /// With kinkTarget: the target of an edge times 1 / (1 + (rho / kinkGate)^2), rho the larger of
+    /// its ends' root mean square relative fit residual; 0: no gate.
+    double kinkGate = 0.0;
+    /// The correction's values at the edge's ends (t = 0, 1) times this (1: full).
+    double cornerCorrection = 1.0;
+    /// > 0: the vertex bump. Each corner normal n is first moved to n^c = normalize(n + vertexBump o),
+    /// o the affine fit's constant term at its group (an estimate of the vertex normal's error), the
+    /// whole construction runs on n^c, and the field adds (n - n^c) (1 - r^2 / R^2)^2 for r < R, r the
+    /// distance (in 3D) to the vertex, R bumpRadius times the group's smallest face height at it.
+    double vertexBump = 0.0;
+    double bumpRadius = 1.0;
+    /// With affine: the correction of an edge times 1 / (1 + (z / coneGate)^2), z the larger of its
+    /// ends' inconsistency |o| / (root mean square |S e| over the group's edges); 0: no gate.
+    double coneGate = 0.0;
 };
 
 struct Variant {
@@ -83,6 +122,14 @@ struct Variant {
 
 /// The constructions bsn-prototypes measures, in the order it writes them.
 std::vector<Variant> standardVariants();
+
+/// A variant of the library's Cubic (hpnj-g-sym-half-cadapt25) from its name "x:key=value;...",
+/// keys (FitOptions): alpha (constantAlpha), kink (kinkTarget), kgate, mid (midpoint), mgate,
+/// open (openAlpha), pnn, nd (fitNormalDifference), affine, corr (correctionStrength), corner
+/// (cornerCorrection), cgate (coneGate), bump (vertexBump), radius (bumpRadius), c (centreStep),
+/// cadapt (adaptiveStep), none (no correction); a key alone means 1. E.g. "x:kink=1;kgate=0.2;mid=1;mgate=0.25"
+/// is the library's Cubic. Nothing on an unknown key or a malformed value.
+std::optional<Variant> parseVariant(const std::string& name);
 
 /// One prototype built on a mesh. The corner normals are `corners`' vertexNormal (a field built on
 /// the same mesh, which decides the vertex normals: computed, baked, split at creases).
@@ -99,6 +146,10 @@ public:
 
     /// Mean over fitted vertices of the relative residual of the Jacobian fit (0 without a fit).
     double meanFitResidual() const { return meanResidual_; }
+    /// Median over the fit's rows (edge ends) of the relative residual |S e (+ o) - target| / |target|.
+    double medianFitResidual() const { return medianResidual_; }
+    /// With the affine fit: median over groups of |o| / (root mean square |S e|); else 0.
+    double medianInconsistency() const { return medianCone_; }
 
     struct Face {
         glm::dvec3 p[3], n[3], normal;
@@ -109,8 +160,15 @@ public:
     const Face& face(std::uint32_t f) const { return faces_[f]; }
 
 private:
+    glm::dvec3 bumpAt(std::uint32_t face, const double w[3]) const;
+
     std::vector<Face> faces_;
+    std::vector<glm::dvec3> cornerOffset_;  // per corner: its group's affine constant term (affine fits)
+    std::vector<glm::dvec3> bump_;          // per corner: the vertex bump's value at the vertex
+    std::vector<double> bumpRadius2_;       // per corner: R^2
     double meanResidual_ = 0.0;
+    double medianResidual_ = 0.0;
+    double medianCone_ = 0.0;
 };
 
 /// Index of the cubic Bezier control with exponents (i, j, k) of weights (w0, w1, w2), i+j+k = 3.

@@ -8,6 +8,7 @@
 #include <bsnormal/bsnormal.hpp>
 
 #include "eval/kernels.hpp"  // internal: which instruction set the kernels use
+#include "families.hpp"
 #include "loop_subdivision.hpp"
 #include "metrics.hpp"
 #include "names.hpp"
@@ -29,30 +30,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-struct Family {
-    std::string name;                      // the surface, whatever its resolution
-    std::function<suite::Surface(int)> at;  // resolution level 0 (the paper's) or 1 (twice as fine)
-    bool irregular = false;
-};
-
-std::vector<Family> families() {
-    return {
-        {"UV sphere", [](int l) { return suite::uvSphere(32 << l, 16 << l); }},
-        {"icosphere", [](int l) { return suite::icosphere(1 + l); }},
-        {"torus 48x12", [](int l) { return suite::torus(48 << l, 12 << l); }},
-        {"torus 24x8", [](int l) { return suite::torus(24 << l, 8 << l); }},
-        {"ellipsoid", [](int l) { return suite::ellipsoid(32 << l, 16 << l); }},
-        // Flatter than the first (smallest semi-axis 0.35 of the largest), as issue 10 asks: a
-        // flatter triaxial one, an oblate disc and a needle-thin blade.
-        {"ellipsoid 1:0.6:0.2", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 0.6, 0.2}); }},
-        {"ellipsoid 1:1:0.25", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 1.0, 0.25}); }},
-        {"ellipsoid 1:0.4:0.12", [](int l) { return suite::ellipsoid(32 << l, 16 << l, {1.0, 0.4, 0.12}); }},
-        {"cylinder", [](int l) { return suite::cylinder(24 << l, 8 << l); }},
-        {"cone", [](int l) { return suite::cone(32 << l); }},
-        {"jittered icosphere", [](int l) { return suite::jitteredIcosphere(2 + l, 5); }, true},
-        {"irregular torus", [](int l) { return suite::irregularTorus(48 << l, 12 << l, 3); }, true},
-    };
-}
+using suite::Family;
 
 using suite::Regime;
 using suite::kRegimes;
@@ -166,7 +144,7 @@ int main(int argc, char** argv) {
     std::fprintf(out, "family,surface,level,faces,regime,method,mean_deg,p95_deg,max_deg,c0_deg,spread_deg,kink,truth_kink,"
                       "ns_per_eval,build_ns_per_face,bytes_per_face,hits,irregular\n");
 
-    for (const Family& family : families())
+    for (const Family& family : suite::analyticFamilies())
         for (int level = 0; level < 2; ++level) {
             const suite::Surface surface = family.at(level);
             std::fprintf(stderr, "bsn-report: %s (%zu faces)\n", surface.name.c_str(), surface.mesh.triangles.size());
