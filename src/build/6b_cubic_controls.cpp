@@ -190,24 +190,57 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         });
     }
 
+    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d| (in the
+    // fit's order, on one thread: the sums are order-dependent).
+    std::vector<double> residual(groups, 0.0);
+    {
+        std::vector<double> squares(groups, 0.0);
+        std::vector<std::uint32_t> rows(groups, 0);
+        for (std::size_t c = 0; c < cornerCount; ++c)
+            for (int side = 0; side < 2; ++side) {
+                const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
+                const glm::dvec3 e = position(j) - position(c);
+                const double ee = glm::dot(e, e);
+                if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
+                const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                const double l = glm::length(d);
+                if (!(l > kCubicSmallestStep)) continue;
+                const std::uint32_t g = groupOf(c);
+                const double rho = glm::length(jacobian[g] * e - d) / l;
+                if (!std::isfinite(rho)) continue;
+                squares[g] += rho * rho;
+                ++rows[g];
+            }
+        for (std::size_t g = 0; g < groups; ++g) residual[g] = rows[g] ? std::sqrt(squares[g] / double(rows[g])) : 0.0;
+    }
+    // The larger residual of an edge's two ends (the gates' rho, the same from either face).
+    auto edgeResidual = [&](std::size_t a, std::size_t b) { return std::max(residual[groupOf(a)], residual[groupOf(b)]); };
+
     CubicControls out;
-    // The edge controls: n + (S e (in n's tangent plane) + d) / 6, half the fit's step and half PN's.
+    // The edge controls: n + (S e (in n's tangent plane) + d) / 6, half the fit's step and half PN's,
+    // then both controls of the edge moved by the same vector, toward PN's midpoint.
     out.edge.assign(2 * cornerCount, glm::dvec3(0.0));
-    auto offset = [&](std::size_t from, std::size_t to) {
+    struct Step {
+        glm::dvec3 pn, tangent;  // PN's step d and the fit's S e in n's tangent plane, both bounded
+    };
+    auto step = [&](std::size_t from, std::size_t to) {
         const glm::dvec3 e = position(to) - position(from);
         const glm::dvec3& n = normal[from];
-        const glm::dvec3 d = limited(2.0 * (pnMidEdgeNormal(position(from), n, position(to), normal[to]) - n), kCubicLargestStep);
         const glm::dvec3 je = jacobian[groupOf(from)] * e;
-        const glm::dvec3 tangent = limited(je - glm::dot(je, n) * n, kCubicLargestStep);
-        return (0.5 * tangent + 0.5 * d) / 3.0;
+        return Step{limited(2.0 * (pnMidEdgeNormal(position(from), n, position(to), normal[to]) - n), kCubicLargestStep),
+                    limited(je - glm::dot(je, n) * n, kCubicLargestStep)};
     };
     // Two passes: the half-edges that compute, then those that copy the lower half-edge's.
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {
             if (const std::uint32_t other = joined[c]; other != kNone && other < c) continue;
             const std::size_t next = nextCorner(std::uint32_t(c));
-            out.edge[2 * c] = offset(c, next);
-            out.edge[2 * c + 1] = offset(next, c);
+            const Step a = step(c, next), b = step(next, c);
+            // The shift that makes the sum of the two steps PN's (the edge's midpoint PN's), gated.
+            const glm::dvec3 shift = cubicGate(edgeResidual(c, next), kCubicMidpointGate) *
+                                     ((a.pn - a.tangent) + (b.pn - b.tangent)) / 12.0;
+            out.edge[2 * c] = (0.5 * a.tangent + 0.5 * a.pn) / 3.0 + shift;
+            out.edge[2 * c + 1] = (0.5 * b.tangent + 0.5 * b.pn) / 3.0 + shift;
         }
     });
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
@@ -277,6 +310,11 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
                 if (!(height > 0.0) || !std::isfinite(height)) continue;
                 const Cubic G = cubicOf(g);
+                // The kink target: the sum of the two cross derivatives that the ends' fitted maps
+                // give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
+                const glm::dvec3 both = uf + ug;
+                const double kinkWeight = cubicGate(edgeResidual(c, 3 * f + std::size_t(k1)), kCubicKinkGate);
+                const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(3 * f + std::size_t(k1))] * both;
                 const double ts[3] = {0.0, 0.5, 1.0};
                 glm::dvec3 v[3];
                 bool ok = true;
@@ -288,7 +326,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                     wg[kg1] = 1.0 - ts[s];
                     const glm::dvec3 df = directional(F, pf, geometry.normal[f], wf, uf);
                     const glm::dvec3 dg = directional(G, pg, geometry.normal[g], wg, ug);
-                    v[s] = height * (0.5 * (df - dg) - df);
+                    const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
+                    v[s] = height * (0.5 * (df - dg) - df + 0.5 * target);
                     ok = ok && finite(v[s]);
                 }
                 if (!ok) continue;
