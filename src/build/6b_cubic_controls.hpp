@@ -42,18 +42,18 @@ inline constexpr double kCubicLargestStep = 64.0;
 
 /// The two gates of docs/method.md, "The cubic method": a vertex group's fit residual rho (root
 /// mean square over its edges of |S e - d| / |d|) weighs the midpoint shift and the kink target of
-/// an edge by 1 / (1 + (rho / gate)^2), rho the larger of its two ends'. Measured on the analytic
-/// suite and data/realasset with the prototypes (bsn-prototypes, variants x:...;mgate=, kgate=).
-/// Edges whose PN step |d| is at most kCubicSmallestStep (the float rounding of two equal normals)
-/// do not count in rho: their relative residual says nothing of the fit.
-inline constexpr double kCubicMidpointGate = 0.25;
-inline constexpr double kCubicKinkGate = 0.2;
+/// an edge by 1 / (1 + (rho / gate)^4), rho the larger of its two ends'. Chosen on the analytic
+/// suite and data/realasset with the prototypes (bsn-prototypes, x:...;gpow=4;mgate=0.2;kgate=0.15:
+/// docs/prototypes.md, section 7). Edges whose PN step |d| is at most kCubicSmallestStep (the float
+/// rounding of two equal normals) do not count in rho: their relative residual says nothing of the fit.
+inline constexpr double kCubicMidpointGate = 0.2;
+inline constexpr double kCubicKinkGate = 0.15;
 inline constexpr double kCubicSmallestStep = 1e-6;
 
-/// The weight 1 / (1 + (rho / gate)^2) of a gate.
+/// The weight 1 / (1 + (rho / gate)^4) of a gate.
 inline double cubicGate(double rho, double gate) {
     const double q = rho / gate;
-    return 1.0 / (1.0 + q * q);
+    return 1.0 / (1.0 + (q * q) * (q * q));
 }
 
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,

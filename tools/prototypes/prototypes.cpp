@@ -118,9 +118,10 @@ std::vector<Variant> standardVariants() {
         cubic.adaptiveStep = 0.25;
         cubic.kinkTarget = 1.0;
         v.push_back({"hpnj-g-sym-half-cadapt25-kt", Base::Hermite, Correction::Average, cubic});
-        cubic.kinkGate = 0.2;
+        cubic.kinkGate = 0.15;
         cubic.midpoint = 1.0;
-        cubic.midGate = 0.25;
+        cubic.midGate = 0.2;
+        cubic.gatePower = 4.0;
         v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg", Base::Hermite, Correction::Average, cubic});
         FitOptions affine = symHalf;
         affine.adaptiveStep = 0.25;
@@ -181,6 +182,7 @@ std::optional<Variant> parseVariant(const std::string& name) {
         else if (key == "mid") v.fit.midpoint = x;
         else if (key == "mgate") v.fit.midGate = x;
         else if (key == "open") v.fit.openAlpha = x;
+        else if (key == "gpow") v.fit.gatePower = x;
         else if (key == "pnn") v.fit.keepPNNormalPart = x != 0.0;
         else if (key == "nd") v.fit.fitNormalDifference = x != 0.0;
         else if (key == "affine") v.fit.affine = x != 0.0;
@@ -636,7 +638,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const double rho = std::max(groupResidual[std::size_t(group[3 * f + k])],
                                                 groupResidual[std::size_t(group[3 * f + (k + 1) % 3])]) /
                                        variant.fit.midGate;
-                    amount /= 1.0 + rho * rho;
+                    amount /= 1.0 + std::pow(rho, variant.fit.gatePower);
                 }
                 const glm::dvec3 shift = amount * 0.5 * ((pnStep[0] + pnStep[1]) - (ownStep[0] + ownStep[1])) / 3.0;
                 for (int side = 0; side < 2; ++side) {
@@ -726,7 +728,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                                 const double rho = std::max(groupResidual[std::size_t(group[3 * f + k])],
                                                             groupResidual[std::size_t(group[3 * f + k1])]) /
                                                    variant.fit.kinkGate;
-                                gate = 1.0 / (1.0 + rho * rho);
+                                gate = 1.0 / (1.0 + std::pow(rho, variant.fit.gatePower));
                             }
                             delta += 0.5 * variant.fit.kinkTarget * gate * K;
                         }

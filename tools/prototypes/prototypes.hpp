@@ -88,6 +88,8 @@ struct FitOptions {
     /// >= 0: the blend a at the ends whose group has an edge that is not joined (a boundary, a
     /// crease), whatever constantAlpha; < 0: unused.
     double openAlpha = -1.0;
+    /// The gates' power p: 1 / (1 + (rho / gate)^p).
+    double gatePower = 2.0;
     /// The symmetric fit with a constant term: d ~ S e + o, o a tangent vector (5 unknowns; o
     /// ridge-regularized by affineRidge times the rows' total weight). The edge step uses S e + o.
     bool affine = false;
@@ -125,10 +127,10 @@ std::vector<Variant> standardVariants();
 
 /// A variant of the library's Cubic (hpnj-g-sym-half-cadapt25) from its name "x:key=value;...",
 /// keys (FitOptions): alpha (constantAlpha), kink (kinkTarget), kgate, mid (midpoint), mgate,
-/// open (openAlpha), pnn, nd (fitNormalDifference), affine, corr (correctionStrength), corner
+/// open (openAlpha), gpow (gatePower), pnn, nd (fitNormalDifference), affine, corr (correctionStrength), corner
 /// (cornerCorrection), cgate (coneGate), bump (vertexBump), radius (bumpRadius), c (centreStep),
-/// cadapt (adaptiveStep), none (no correction); a key alone means 1. E.g. "x:kink=1;kgate=0.2;mid=1;mgate=0.25"
-/// is the library's Cubic. Nothing on an unknown key or a malformed value.
+/// cadapt (adaptiveStep), none (no correction); a key alone means 1. E.g.
+/// "x:kink=1;mid=1;gpow=4;kgate=0.15;mgate=0.2" is the library's Cubic. Nothing on an unknown key or a malformed value.
 std::optional<Variant> parseVariant(const std::string& name);
 
 /// One prototype built on a mesh. The corner normals are `corners`' vertexNormal (a field built on
