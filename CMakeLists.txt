@@ -45,6 +45,7 @@ set(BSNORMAL_SOURCES
     src/normal_field.cpp
     src/reflection.cpp
     src/topology.cpp
+    src/common/buffer.cpp
     src/build/pipeline.cpp
     src/build/1_validate.cpp
     src/build/2_topology.cpp

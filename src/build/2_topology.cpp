@@ -22,9 +22,9 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 
     // The half-edges with two distinct ends, in increasing order: each chunk counts its own, then
     // writes them at its place.
-    std::vector<std::uint32_t> live;
+    Buffer<std::uint32_t> live;
     {
-        std::vector<std::uint32_t> offset(chunkCount(threads, cornerCount) + 1, 0);
+        Buffer<std::uint32_t> offset(chunkCount(threads, cornerCount) + 1, 0);
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
             std::uint32_t n = 0;
             for (auto h = std::uint32_t(begin); h < end; ++h) n += lo(h) != hi(h);
@@ -40,7 +40,7 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     }
 
     // LSD radix order: by the larger end, then stably by the smaller one.
-    const std::vector<std::uint32_t> byHi = stableCountingSort(threads, live, vertexCount, hi);
+    const Buffer<std::uint32_t> byHi = stableCountingSort(threads, live, vertexCount, hi);
     live = {};
     EdgeTopology topology;
     topology.halfEdges = stableCountingSort(threads, byHi, vertexCount, lo);
@@ -48,11 +48,11 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     // An edge starts where the pair (lo, hi) changes: each chunk numbers its starts from the
     // count of those before it.
     topology.edgeOfHalfEdge.assign(cornerCount, kNone);
-    const std::vector<std::uint32_t>& sorted = topology.halfEdges;
+    const Buffer<std::uint32_t>& sorted = topology.halfEdges;
     auto starts = [&](std::size_t i) {
         return i == 0 || lo(sorted[i]) != lo(sorted[i - 1]) || hi(sorted[i]) != hi(sorted[i - 1]);
     };
-    std::vector<std::uint32_t> edgesBefore(chunkCount(threads, sorted.size()) + 1, 0);
+    Buffer<std::uint32_t> edgesBefore(chunkCount(threads, sorted.size()) + 1, 0);
     forEachChunk(threads, sorted.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t n = 0;
         for (std::size_t i = begin; i < end; ++i) n += starts(i);
@@ -71,8 +71,8 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     return topology;
 }
 
-std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads) {
-    std::vector<std::uint32_t> first(topology.edgeOfHalfEdge.size(), kNone);
+Buffer<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads) {
+    Buffer<std::uint32_t> first(topology.edgeOfHalfEdge.size(), kNone);
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             const std::span<const std::uint32_t> halfEdges = topology.halfEdgesOf(e);
@@ -99,21 +99,21 @@ VertexKey vertexKey(std::span<const glm::vec3> positions, std::span<const glm::v
 
 }  // namespace
 
-std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+Buffer<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                   std::span<const glm::vec3> normals) {
     const auto vertexCount = static_cast<std::uint32_t>(positions.size());
     // Per vertex, the lowest-numbered vertex with its key (its "place"); shared: whether another
     // vertex has it too. Most meshes have no coincident vertices, and then nothing more is done.
-    std::vector<std::uint32_t> place(vertexCount);
+    Buffer<std::uint32_t> place(vertexCount);
     {
         // Sorted by key, then vertex: each run's first is its lowest vertex.
-        std::vector<std::pair<VertexKey, std::uint32_t>> keyed(vertexCount);
+        Buffer<std::pair<VertexKey, std::uint32_t>> keyed(vertexCount);
         for (std::uint32_t v = 0; v < vertexCount; ++v) keyed[v] = {vertexKey(positions, normals, v), v};
         std::sort(keyed.begin(), keyed.end());
         for (std::uint32_t i = 0; i < vertexCount; ++i)
             place[keyed[i].second] = i > 0 && keyed[i].first == keyed[i - 1].first ? place[keyed[i - 1].second] : keyed[i].second;
     }
-    std::vector<bool> shared(vertexCount, false);
+    Buffer<bool> shared(vertexCount, false);
     bool any = false;
     for (std::uint32_t v = 0; v < vertexCount; ++v)
         if (place[v] != v) shared[v] = shared[place[v]] = any = true;
@@ -125,7 +125,7 @@ std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::spa
     struct Half {
         std::uint32_t lo, hi, corner;
     };
-    std::vector<Half> halves;
+    Buffer<Half> halves;
     const auto cornerCount = static_cast<std::uint32_t>(triangles.size() * 3);
     for (std::uint32_t c = 0; c < cornerCount; ++c) {
         const std::uint32_t a = vertexAt(triangles, c), b = vertexAt(triangles, nextCorner(c));
@@ -136,7 +136,7 @@ std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::spa
     std::sort(halves.begin(), halves.end(),
               [](const Half& x, const Half& y) { return std::tie(x.lo, x.hi, x.corner) < std::tie(y.lo, y.hi, y.corner); });
 
-    std::vector<std::uint32_t> parent(vertexCount);
+    Buffer<std::uint32_t> parent(vertexCount);
     std::iota(parent.begin(), parent.end(), 0u);
     const auto root = [&](std::uint32_t v) {
         while (parent[v] != v) v = parent[v] = parent[parent[v]];
@@ -159,7 +159,7 @@ std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::spa
     }
     if (!joined) return {};
 
-    std::vector<glm::uvec3> result(triangles.begin(), triangles.end());
+    Buffer<glm::uvec3> result(triangles.begin(), triangles.end());
     for (glm::uvec3& t : result)
         for (int k = 0; k < 3; ++k) t[k] = root(t[k]);
     return result;

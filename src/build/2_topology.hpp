@@ -2,6 +2,7 @@
 // Step 2: which half-edges of a triangle soup share an edge (corners and half-edges are numbered
 // as common/indices.hpp says).
 
+#include "common/buffer.hpp"
 #include "common/indices.hpp"
 
 #include <glm/vec3.hpp>
@@ -14,11 +15,11 @@ namespace bsnormal::detail {
 
 struct EdgeTopology {
     /// Per half-edge: its undirected edge, or kNone when both ends are the same vertex.
-    std::vector<std::uint32_t> edgeOfHalfEdge;
+    Buffer<std::uint32_t> edgeOfHalfEdge;
     /// The half-edges of edge e are halfEdges[first[e]] .. halfEdges[first[e + 1] - 1], in
     /// increasing order. One half-edge: a boundary; two: manifold; more: non-manifold.
-    std::vector<std::uint32_t> first;
-    std::vector<std::uint32_t> halfEdges;
+    Buffer<std::uint32_t> first;
+    Buffer<std::uint32_t> halfEdges;
 
     std::size_t edgeCount() const { return first.size() - 1; }
     std::span<const std::uint32_t> halfEdgesOf(std::uint32_t edge) const {
@@ -33,7 +34,7 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 /// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),
 /// kNone for a half-edge whose ends are one vertex. What lets a per-edge computation run once per
 /// edge after the topology is freed: 4 bytes per corner instead of the topology's 8 and more.
-std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads = 1);
+Buffer<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads = 1);
 
 /// Options::seams: the triangles with seams closed, for the topology only. Wherever two
 /// half-edges have their ends at the same positions (bit for bit, -0 = +0) and, with supplied
@@ -41,7 +42,7 @@ std::vector<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, un
 /// lowest-numbered vertex it is joined to, through any chain of such edges. Vertices that are
 /// only coincident, sharing no edge (the corners of an eye), stay apart. Empty when nothing is
 /// joined. A sort of the vertices and of the half-edges at coincident vertices: O(n log n).
-std::vector<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+Buffer<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                   std::span<const glm::vec3> normals);
 
 }  // namespace bsnormal::detail

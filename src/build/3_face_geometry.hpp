@@ -1,6 +1,8 @@
 #pragma once
 // Step 3: per-face geometric normal and area, in double precision.
 
+#include "common/buffer.hpp"
+
 #include <glm/vec3.hpp>
 
 #include <span>
@@ -13,10 +15,10 @@ struct EdgeTopology;
 struct FaceGeometry {
     /// Unit geometric normal (counter-clockwise side). For a degenerate face, the fallback set by
     /// assignDegenerateNormals.
-    std::vector<glm::dvec3> normal;
+    Buffer<glm::dvec3> normal;
     /// Area; exactly 0 marks a degenerate face (its three points are collinear to within 1e-12 of
     /// its longest edge, or coincide), which has no normal of its own.
-    std::vector<double> area;
+    Buffer<double> area;
 
     bool degenerate(std::size_t face) const { return area[face] == 0.0; }
 };

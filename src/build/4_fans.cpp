@@ -11,7 +11,7 @@ namespace bsnormal::detail {
 namespace {
 
 struct DisjointSets {
-    std::vector<std::uint32_t> parent;
+    Buffer<std::uint32_t> parent;
     explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
     std::uint32_t find(std::uint32_t x) {
         while (parent[x] != x) x = parent[x] = parent[parent[x]];  // path halving
@@ -47,7 +47,7 @@ Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topolog
     const std::size_t cornerCount = triangles.size() * 3;
     // Which edges are smooth (the dihedral angles: most of the work) in parallel; the joins, whose
     // result does not depend on their order, on one thread.
-    std::vector<std::uint8_t> smooth(topology.edgeCount());
+    Buffer<std::uint8_t> smooth(topology.edgeCount());
     forEachChunk(threads, smooth.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e)
             smooth[e] = isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians);

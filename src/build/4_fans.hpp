@@ -14,9 +14,9 @@
 namespace bsnormal::detail {
 
 struct Fans {
-    std::vector<std::uint32_t> fanOfCorner;  ///< per corner (3 F)
-    std::vector<std::uint32_t> vertexOfFan;  ///< per fan
-    std::vector<glm::dvec3> normal;          ///< per fan, unit; filled by computeVertexNormals
+    Buffer<std::uint32_t> fanOfCorner;  ///< per corner (3 F)
+    Buffer<std::uint32_t> vertexOfFan;  ///< per fan
+    Buffer<glm::dvec3> normal;          ///< per fan, unit; filled by computeVertexNormals
 
     std::size_t count() const { return vertexOfFan.size(); }
 };

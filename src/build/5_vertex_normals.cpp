@@ -178,10 +178,10 @@ private:
     double crease_;
     const CornerWeights& weights_;
     // Scratch, sized to the largest fan split so far.
-    std::vector<bool> active_;
-    std::vector<std::size_t> parent_, worst_;
-    std::vector<glm::dvec3> sum_;
-    std::vector<double> weightSum_, lowest_;
+    Buffer<bool> active_;
+    Buffer<std::size_t> parent_, worst_;
+    Buffer<glm::dvec3> sum_;
+    Buffer<double> weightSum_, lowest_;
 };
 
 }  // namespace
@@ -217,10 +217,10 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     // sums, bit for bit, for any thread count.
     const CornerWeights weights{positions, triangles, geometry, weighting};
     fans.normal.resize(fans.count());
-    std::vector<std::uint8_t> cancelled(fans.count(), 0);
+    Buffer<std::uint8_t> cancelled(fans.count(), 0);
     {
-        std::vector<std::uint32_t> start;
-        const std::vector<std::uint32_t> byFan = groupByKey(
+        Buffer<std::uint32_t> start;
+        const Buffer<std::uint32_t> byFan = groupByKey(
             threads, fans.fanOfCorner.size(), fans.count(), [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, start);
         forEachChunk(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
@@ -241,7 +241,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
 
     // Split cancelled fans. The first corner keeps the fan's number, later ones get new fans.
     if (std::find(cancelled.begin(), cancelled.end(), std::uint8_t(1)) != cancelled.end()) {
-        std::vector<bool> reused(fans.count(), false);
+        Buffer<bool> reused(fans.count(), false);
         for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
             const std::uint32_t fan = fans.fanOfCorner[c];
             if (fan >= cancelled.size() || !cancelled[fan]) continue;
@@ -262,8 +262,8 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
         return !geometry.degenerate(c / 3) && !aboveFace(fans.normal[fans.fanOfCorner[c]], geometry.normal[c / 3]);
     };
     const std::size_t firstBelow = findFirst(threads, fans.fanOfCorner.size(), below);
-    std::vector<std::uint32_t> folded;  // fan numbers, increasing
-    std::vector<bool> isFolded;
+    Buffer<std::uint32_t> folded;  // fan numbers, increasing
+    Buffer<bool> isFolded;
     for (std::size_t c = firstBelow; c < fans.fanOfCorner.size(); ++c) {
         if (!below(c)) continue;
         const std::uint32_t fan = fans.fanOfCorner[c];
@@ -275,7 +275,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     std::sort(folded.begin(), folded.end());
 
     // The corners of the folded fans, grouped by fan (a counting sort over those fans only).
-    std::vector<std::uint32_t> start(folded.size() + 1, 0), corners;
+    Buffer<std::uint32_t> start(folded.size() + 1, 0), corners;
     const auto slot = [&](std::uint32_t fan) {
         return std::size_t(std::lower_bound(folded.begin(), folded.end(), fan) - folded.begin());
     };
@@ -283,7 +283,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
         if (const std::uint32_t fan = fans.fanOfCorner[c]; fan < fanCount && isFolded[fan]) ++start[slot(fan) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
     corners.resize(start.back());
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    Buffer<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c)
         if (const std::uint32_t fan = fans.fanOfCorner[c]; fan < fanCount && isFolded[fan])
             corners[fill[slot(fan)]++] = c;  // increasing within each fan

@@ -78,8 +78,8 @@ public:
         : positions_(positions), fans_(fans) {
         const std::size_t fanCount = fans.count();
         // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
-        std::vector<std::uint32_t> cornerStart;
-        const std::vector<std::uint32_t> cornersByFan = groupByKey(
+        Buffer<std::uint32_t> cornerStart;
+        const Buffer<std::uint32_t> cornersByFan = groupByKey(
             threads, fans.fanOfCorner.size(), fanCount, [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, cornerStart);
 
         // Each corner of a fan contributes its face's two other corners; straightness is a
@@ -90,8 +90,8 @@ public:
         struct Raw {
             std::uint32_t vertex, fan;
         };
-        std::vector<Raw> raw(2 * fans.fanOfCorner.size());
-        std::vector<glm::dvec3> plane(fanCount, glm::dvec3(0.0));
+        Buffer<Raw> raw(2 * fans.fanOfCorner.size());
+        Buffer<glm::dvec3> plane(fanCount, glm::dvec3(0.0));
         start_.resize(fanCount + 1);
         forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
@@ -247,10 +247,10 @@ private:
 
     std::span<const glm::vec3> positions_;
     const Fans& fans_;
-    std::vector<std::uint32_t> start_;
-    std::vector<Neighbour> neighbours_;
-    std::vector<std::uint32_t> angularCount_;
-    std::vector<FanStats> stats_;
+    Buffer<std::uint32_t> start_;
+    Buffer<Neighbour> neighbours_;
+    Buffer<std::uint32_t> angularCount_;
+    Buffer<FanStats> stats_;
 };
 
 // Second difference of the normal at end a of edge a-b, scaled to the edge's own length h:
@@ -336,12 +336,12 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
 
 }  // namespace
 
-std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
+Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
                                            bool normalsFromPositions, unsigned threads) {
     const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads);
-    std::vector<EdgeDetail> details(triangles.size() * 3);
+    Buffer<EdgeDetail> details(triangles.size() * 3);
     // Both faces of a joined edge must compute bit-identical curves: work in one canonical
     // direction, and copy what the edge's first half-edge computed wherever the two faces store
     // the same vertex normals at both ends, whether or not they are the same fans (two fans can

@@ -28,7 +28,7 @@ struct EdgeDetail {
 /// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two vertex
 /// normals (as stored, in float) gets that one's detail, with the skew's sign for its direction,
 /// instead of computing it again: the faces of every joined edge agree along it.
-std::vector<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
+Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
                                            bool normalsFromPositions, unsigned threads = 1);

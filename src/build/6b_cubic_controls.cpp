@@ -101,15 +101,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // the fit's sums (order-dependent in floating point) on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
-    std::vector<glm::dvec3> normal(cornerCount);
+    Buffer<glm::dvec3> normal(cornerCount);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) normal[c] = cubicCornerNormal(fans, c);
     });
 
     // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
     // (supplied normals across a crease) share one, so that the fit sees all their edges.
-    std::vector<std::uint32_t> groupOfFan(fans.count());
-    std::vector<glm::dvec3> groupNormal;
+    Buffer<std::uint32_t> groupOfFan(fans.count());
+    Buffer<glm::dvec3> groupNormal;
     {
         auto key = [&](std::uint32_t fan) {
             const glm::vec3 n(fans.normal[fan]);
@@ -119,7 +119,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             std::memcpy(&k[3], &n.z, 4);
             return k;
         };
-        std::vector<std::uint32_t> order(fans.count());
+        Buffer<std::uint32_t> order(fans.count());
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
         for (std::size_t i = 0; i < order.size(); ++i) {
@@ -131,7 +131,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
     // normal at both of its ends (the edges the field is continuous across).
-    std::vector<std::uint32_t> joined(cornerCount, kNone);
+    Buffer<std::uint32_t> joined(cornerCount, kNone);
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             const auto h = topology.halfEdgesOf(e);
@@ -150,18 +150,18 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // map S of its tangent plane that best takes each edge e from the vertex to PN's derivative
     // d = 2 (m - n) along it, weights 1 / (2 |e|^2) (each face gives both its edges at the corner).
     const std::size_t groups = groupNormal.size();
-    std::vector<glm::dvec3> t1(groups), t2(groups);
+    Buffer<glm::dvec3> t1(groups), t2(groups);
     for (std::size_t g = 0; g < groups; ++g) {
         const glm::dvec3& n = groupNormal[g];
         const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
         t1[g] = glm::normalize(glm::cross(n, helper));
         t2[g] = glm::cross(n, t1[g]);
     }
-    std::vector<glm::dmat3> jacobian(groups, glm::dmat3(0.0));
+    Buffer<glm::dmat3> jacobian(groups, glm::dmat3(0.0));
     {
-        std::vector<glm::dmat3> A(groups, glm::dmat3(0.0));
-        std::vector<glm::dvec3> B(groups, glm::dvec3(0.0));
-        std::vector<double> total(groups, 0.0);
+        Buffer<glm::dmat3> A(groups, glm::dmat3(0.0));
+        Buffer<glm::dvec3> B(groups, glm::dvec3(0.0));
+        Buffer<double> total(groups, 0.0);
         for (std::size_t c = 0; c < cornerCount; ++c)
             for (int side = 0; side < 2; ++side) {
                 const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));

@@ -22,12 +22,12 @@ struct CubicControls {
     /// Per half-edge, two inner controls of its edge as offsets from their own corner's normal:
     /// [2 c] next to corner c, [2 c + 1] next to the next corner. Both half-edges of a joined edge
     /// hold the same two values, bit for bit (computed once, for the lower half-edge).
-    std::vector<glm::dvec3> edge;
+    Buffer<glm::dvec3> edge;
     /// Per half-edge, the correction V at t = 0, 1/2, 1 along it ([3 c + i]); zero where the edge
     /// is not joined.
-    std::vector<glm::dvec3> correction;
+    Buffer<glm::dvec3> correction;
     /// Per face, the centre rule's fade x in [0, 1] (0: step kCubicCentreStep, 1: kCubicAdaptiveStep).
-    std::vector<double> centre;
+    Buffer<double> centre;
 };
 
 /// The corner normals the cubic interpolates: the fans' normals rounded to float, as the records

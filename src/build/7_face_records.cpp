@@ -67,7 +67,7 @@ public:
     }
 
 private:
-    std::vector<std::vector<std::uint32_t>> lists_;
+    Buffer<Buffer<std::uint32_t>> lists_;
 };
 
 // A scalar cubic on the triangle in Bernstein form: c[i][j] multiplies 3!/(i! j! k!) a^i b^j c^k,
@@ -193,7 +193,7 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
 void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                          std::span<const EdgeDetail> details, unsigned threads) {
     // The largest values, chunk by chunk: a maximum does not depend on the order.
-    std::vector<double> mids(chunkCount(threads, details.size()), 0.0), skews(mids.size(), 0.0);
+    Buffer<double> mids(chunkCount(threads, details.size()), 0.0), skews(mids.size(), 0.0);
     forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t c = begin; c < end; ++c)
             for (int i = 0; i < 3; ++i) {
@@ -239,7 +239,7 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
 
 void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                        const CubicControls& controls, unsigned threads) {
-    std::vector<double> largest(chunkCount(threads, controls.edge.size()), 0.0);
+    Buffer<double> largest(chunkCount(threads, controls.edge.size()), 0.0);
     forEachChunk(threads, controls.edge.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t c = begin; c < end; ++c)
             for (int i = 0; i < 3; ++i) largest[chunk] = std::max(largest[chunk], std::abs(controls.edge[c][i]));

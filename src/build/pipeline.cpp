@@ -42,8 +42,8 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     // are still per the caller's faces and corners.
     const bool join = options.seams == SeamJoining::SamePositions ||
                       (options.seams == SeamJoining::SameNormals && !caller.normals.empty());
-    const std::vector<glm::uvec3> joined =
-        join ? joinSeams(caller.positions, caller.triangles, caller.normals) : std::vector<glm::uvec3>{};
+    const Buffer<glm::uvec3> joined =
+        join ? joinSeams(caller.positions, caller.triangles, caller.normals) : Buffer<glm::uvec3>{};
     const MeshView mesh{caller.positions, joined.empty() ? caller.triangles : std::span<const glm::uvec3>(joined),
                         caller.normals};
     // A prepared topology is the caller's triangles'. Where joining renamed vertices (joinSeams
@@ -74,7 +74,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
     // once, not per face.
-    std::vector<std::uint32_t> firstBuilt;
+    Buffer<std::uint32_t> firstBuilt;
     if (options.method == Method::BSpline && !prepared) firstBuilt = firstHalfEdgeOfEdges(topology, threads);
     const std::span<const std::uint32_t> firstHalfEdge = prepared ? prepared->firstHalfEdge : firstBuilt;
     if (options.method == Method::Cubic) {
@@ -94,7 +94,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
         buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry, threads);
         break;
     case Method::BSpline: {
-        const std::vector<EdgeDetail> details = computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry,
+        const Buffer<EdgeDetail> details = computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry,
                                                                    firstHalfEdge, mesh.normals.empty(), threads);
         buildBSplineRecords(*storage, fans, geometry, details, threads);
         break;

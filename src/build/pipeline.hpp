@@ -19,10 +19,10 @@ namespace bsnormal::detail {
 /// triangles themselves (to check that a refit gets the same ones), the vertex count, step 2's
 /// topology and the B-spline's first half-edge of every edge.
 struct PreparedTopology {
-    std::vector<glm::uvec3> triangles;
+    Buffer<glm::uvec3> triangles;
     std::size_t vertexCount = 0;
     EdgeTopology edges;
-    std::vector<std::uint32_t> firstHalfEdge;
+    Buffer<std::uint32_t> firstHalfEdge;
 
     std::size_t memoryBytes() const;
 };

@@ -11,6 +11,8 @@
 #include <exception>
 #include <span>
 #include <thread>
+#include "common/buffer.hpp"
+
 #include <vector>
 
 namespace bsnormal::detail {
@@ -85,14 +87,14 @@ std::size_t findFirst(unsigned threads, std::size_t count, Bad&& bad) {
 /// their input order within a key) is the one sequential sort's. `start`, if given, receives the
 /// first position of each key (keyCount + 1 entries).
 template <class Item, class Key>
-std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
-                                              Key key, std::vector<std::uint32_t>* start = nullptr) {
+Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
+                                              Key key, Buffer<std::uint32_t>* start = nullptr) {
     // Each chunk holds a count per key: a few chunks only, so that this stays O(V) in memory.
     const unsigned sortThreads = std::min(threads, 8u);
     const std::size_t n = chunkCount(sortThreads, count);
-    std::vector<std::vector<std::uint32_t>> offset(n);
+    std::vector<Buffer<std::uint32_t>> offset(n);
     forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::vector<std::uint32_t>& counts = offset[chunk];
+        Buffer<std::uint32_t>& counts = offset[chunk];
         counts.assign(keyCount, 0);
         for (std::size_t i = begin; i < end; ++i) ++counts[key(item(i))];
     });
@@ -107,9 +109,9 @@ std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t coun
         }
     }
     if (start) (*start)[keyCount] = running;
-    std::vector<std::uint32_t> sorted(count);
+    Buffer<std::uint32_t> sorted(count);
     forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::vector<std::uint32_t>& next = offset[chunk];
+        Buffer<std::uint32_t>& next = offset[chunk];
         for (std::size_t i = begin; i < end; ++i) {
             const std::uint32_t x = item(i);
             sorted[next[key(x)]++] = x;
@@ -120,17 +122,17 @@ std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t coun
 
 /// stableCountingSort of a list of items.
 template <class Key>
-std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
+Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
                                               std::size_t keyCount, Key key,
-                                              std::vector<std::uint32_t>* start = nullptr) {
+                                              Buffer<std::uint32_t>* start = nullptr) {
     return stableCountingSort(threads, items.size(), [items](std::size_t i) { return items[i]; }, keyCount, key, start);
 }
 
 /// The indices 0 .. count - 1 grouped by key(index) in [0, keyCount), increasing within a group;
 /// group k is sorted[start[k]] .. sorted[start[k + 1] - 1].
 template <class Key>
-std::vector<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
-                                      std::vector<std::uint32_t>& start) {
+Buffer<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
+                                      Buffer<std::uint32_t>& start) {
     return stableCountingSort(threads, count, [](std::size_t i) { return static_cast<std::uint32_t>(i); }, keyCount, key,
                               &start);
 }

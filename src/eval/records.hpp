@@ -7,6 +7,8 @@
 // record (PN and BSpline: one 64-byte cache line), Phong a record and three vertex normals, Cubic
 // one record of two cache lines.
 
+#include "common/buffer.hpp"
+
 #include <bsnormal/options.hpp>
 
 #include <glm/vec3.hpp>
@@ -131,19 +133,19 @@ inline constexpr float kUint8Max = 255.0f;
 struct FieldStorage {
     Method method = Method::Flat;
     std::uint32_t faceCount = 0;
-    std::vector<glm::vec3> faceNormals;    ///< Flat: per face, unit
-    std::vector<glm::vec4> vertexNormals;  ///< Phong: per smooth fan, unit, w = 0
-    std::vector<PhongFace> phong;
-    std::vector<PNFace> pn;
-    std::vector<BSplineFace> bspline;
-    std::vector<CubicFace> cubic;
+    Buffer<glm::vec3> faceNormals;    ///< Flat: per face, unit
+    Buffer<glm::vec4> vertexNormals;  ///< Phong: per smooth fan, unit, w = 0
+    Buffer<PhongFace> phong;
+    Buffer<PNFace> pn;
+    Buffer<BSplineFace> bspline;
+    Buffer<CubicFace> cubic;
     float edgeScale = 0.0f;  ///< Cubic: value of one unit of CubicFace::edge
     float midScale = 0.0f;   ///< BSpline: value of one unit of BSplineFace::mid
     float skewScale = 0.0f;  ///< BSpline: value of one unit of BSplineFace::skew
     /// Faces on the clamping path (PhongFace::kClampBit, kClampFlag), sorted, and their geometric
     /// normals.
-    std::vector<std::uint32_t> clampedFaces;
-    std::vector<glm::vec3> clampedNormals;
+    Buffer<std::uint32_t> clampedFaces;
+    Buffer<glm::vec3> clampedNormals;
 
     /// The method's per-face array, which the kernels index by face.
     const void* records() const {
@@ -183,7 +185,7 @@ struct FieldStorage {
 
 private:
     template <class T>
-    static std::size_t heapBytes(const std::vector<T>& v) {
+    static std::size_t heapBytes(const Buffer<T>& v) {
         return v.capacity() * sizeof(T);
     }
 };

@@ -27,7 +27,7 @@ namespace {
 struct Prepared {
     Mesh mesh;
     Fans fans;
-    std::vector<EdgeDetail> details;
+    Buffer<EdgeDetail> details;
 
     // The unnormalized field at barycentric (b, c) of face f.
     glm::dvec3 evaluate(std::uint32_t f, double b, double c) const {
@@ -174,7 +174,7 @@ TEST_CASE("Edge detail: computed once per edge, it is what each face would compu
         for (std::size_t fan = 0; fan < fans.count(); ++fan)
             fans.normal[fan] = surface.trueNormal(glm::dvec3(surface.mesh.positions[fans.vertexOfFan[fan]])) +
                                glm::dvec3(0.01 * double(fan % 7), 0.0, -0.01 * double(fan % 5));  // not exact
-        const std::vector<std::uint32_t> first = firstHalfEdgeOfEdges(topology);
+        const Buffer<std::uint32_t> first = firstHalfEdgeOfEdges(topology);
         const std::vector<std::uint32_t> none(first.size(), kNone);
         const auto shared = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, first, true);
         const auto alone = computeEdgeDetails(surface.mesh.positions, surface.mesh.triangles, fans, geometry, none, true);

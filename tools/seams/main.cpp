@@ -97,8 +97,8 @@ void measure(const std::string& name, const Mesh& split, int rounds, const Truth
              std::span<const std::uint32_t> truthFaces = {}) {
     Mesh joined = split;
     joined.normals.clear();
-    if (std::vector<glm::uvec3> t = detail::joinSeams(split.positions, split.triangles, {}); !t.empty())
-        joined.triangles = std::move(t);
+    if (const auto t = detail::joinSeams(split.positions, split.triangles, {}); !t.empty())
+        joined.triangles.assign(t.begin(), t.end());
     const std::vector<suite::EdgeSides> smooth = suite::smoothEdges(joined, {}, crease);
     // Seam edges: smooth in the joined topology, not an edge of two faces in the split arrays.
     std::set<std::pair<std::uint32_t, std::uint32_t>> splitPairs;
@@ -118,7 +118,7 @@ void measure(const std::string& name, const Mesh& split, int rounds, const Truth
             options.seams = SeamJoining::None;
             build.push_back(buildSeconds(split, options));
             const auto start = std::chrono::steady_clock::now();
-            const std::vector<glm::uvec3> t = detail::joinSeams(split.positions, split.triangles, {});
+            const auto t = detail::joinSeams(split.positions, split.triangles, {});
             join.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         }
         for (int on = 0; on < 2; ++on) {
