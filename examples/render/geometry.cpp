@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -42,7 +43,8 @@ glm::mat4 fitMatrix(const bsnormal::Mesh& mesh, const glm::mat4& upright) {
     return glm::scale(glm::mat4(1.f), glm::vec3(2.f / extent)) * glm::translate(glm::mat4(1.f), -centre);
 }
 
-TraceObject prepare(const SceneObject& object, const SceneMesh& source, const Scene& scene, const ShadingMethod& method) {
+TraceObject prepare(const SceneObject& object, const SceneMesh& source, const Scene& scene, const ShadingMethod& method,
+                    unsigned threads) {
     // Turned upright, then fitted, then the transforms. Fitted on the coarse mesh, so that a
     // subdivided mesh (Loop shrinks it a little) stays where the coarse one is and the methods are
     // compared on one placement.
@@ -78,21 +80,24 @@ TraceObject prepare(const SceneObject& object, const SceneMesh& source, const Sc
     bsnormal::Options options;
     options.method = method.normals;
     options.creaseAngleDegrees = object.creaseDegrees.value_or(source.creaseDegrees);
+    options.threads = threads;
+    const auto start = std::chrono::steady_clock::now();
     result.field = bsnormal::NormalField::build(result.mesh.view(), options);  // normals: the file's, or computed
+    result.fieldSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }
 
 }  // namespace
 
 std::vector<TraceObject> prepareObjects(const Scene& scene, const std::vector<SceneMesh>& meshes,
-                                        const ShadingMethod& runMethod) {
+                                        const ShadingMethod& runMethod, unsigned threads) {
     if (meshes.size() != scene.objects.size()) throw std::logic_error("prepareObjects: one mesh per object expected");
     std::vector<TraceObject> objects;
     objects.reserve(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         try {
-            objects.push_back(prepare(object, meshes[i], scene, object.method.value_or(runMethod)));
+            objects.push_back(prepare(object, meshes[i], scene, object.method.value_or(runMethod), threads));
             objects.back().ownMethod = object.method.has_value();
         } catch (const std::exception& e) {
             throw std::runtime_error(describe(object) + ": " + e.what());

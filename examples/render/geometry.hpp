@@ -20,14 +20,17 @@ struct TraceObject {
     bsnormal::Mesh mesh;
     bsnormal::NormalField field;  ///< over `mesh`, with the object's method's normals
     bool ownMethod = false;  ///< the scene names this object's method (a floor: flat), not the run
+    double fieldSeconds = 0;  ///< wall time of the NormalField::build of `field`
     Material material;
 };
 
 /// Subdivides (subdiv:K), places (up, fit, transforms) and builds the field of every object of
 /// `scene` from its mesh, `meshes[i]` for `scene.objects[i]` (loadSceneMeshes), each with its own
-/// method if it names one, else with `runMethod`. Throws std::runtime_error naming the object.
+/// method if it names one, else with `runMethod`; the fields are built with `threads` threads
+/// (Options::threads: 0 every hardware thread; the field is the same for any count). Throws
+/// std::runtime_error naming the object.
 std::vector<TraceObject> prepareObjects(const Scene& scene, const std::vector<SceneMesh>& meshes,
-                                        const ShadingMethod& runMethod);
+                                        const ShadingMethod& runMethod, unsigned threads = 1);
 
 /// Total triangles of the objects shaded by the run's method (a floor that keeps its own is not
 /// counted): what a comparison of methods compares.

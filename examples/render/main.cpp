@@ -106,27 +106,31 @@ int run(const CommandLine& cli) {
     for (const ShadingMethod& method : cli.methods) {
         // Prepared once per method (subdivision, normal fields): the terminator setting only
         // changes where shadow rays start, so a second picture of the method reuses the objects
-        // and reports prepare_s=0.
+        // and reports prepare_s=0 and field_s=0.
         const Clock::time_point start = Clock::now();
         const double cpuStart = cpuSeconds();
-        const std::vector<TraceObject> objects = prepareObjects(scene, meshes, method);
+        const std::vector<TraceObject> objects = prepareObjects(scene, meshes, method, static_cast<unsigned>(cli.threads));
         double prepareSeconds = seconds(start, Clock::now()), prepareCpuSeconds = cpuSeconds() - cpuStart;
         const std::size_t triangles = triangleCount(objects);
         std::size_t fieldBytes = 0;
-        for (const TraceObject& o : objects) fieldBytes += o.field.memoryBytes();
+        double fieldSeconds = 0;
+        for (const TraceObject& o : objects) {
+            fieldBytes += o.field.memoryBytes();
+            fieldSeconds += o.fieldSeconds;
+        }
 
         for (const bool terminatorOffset : settings(cli.terminator))
             for (const bool bend : settings(cli.bendReflections)) {
                 Rendered r = render(scene, objects, method, terminatorOffset, bend, cli);
-                std::printf("method=%s terminator=%s bend=%s triangles=%zu field_kb=%.1f prepare_s=%.4f bvh_s=%.4f trace_s=%.4f "
+                std::printf("method=%s terminator=%s bend=%s triangles=%zu field_kb=%.1f prepare_s=%.4f field_s=%.4f bvh_s=%.4f trace_s=%.4f "
                             "cpu_s=%.4f camera_rays=%llu shadow_rays=%llu reflection_rays=%llu hits=%llu mirror_below=%llu bent=%llu\n",
                             method.name().c_str(), terminatorOffset ? "on" : "off", bend ? "on" : "off", triangles,
-                            double(fieldBytes) / 1024.0, prepareSeconds, r.bvhSeconds, r.traceSeconds,
+                            double(fieldBytes) / 1024.0, prepareSeconds, fieldSeconds, r.bvhSeconds, r.traceSeconds,
                             prepareCpuSeconds + r.cpuSeconds, (unsigned long long)r.rays.camera, (unsigned long long)r.rays.shadow,
                             (unsigned long long)r.rays.reflection, (unsigned long long)r.rays.hits,
                             (unsigned long long)r.rays.mirrorBelow, (unsigned long long)r.rays.bent);
                 renderSeconds += prepareSeconds + r.bvhSeconds + r.traceSeconds;
-                prepareSeconds = prepareCpuSeconds = 0.0;
+                prepareSeconds = prepareCpuSeconds = fieldSeconds = 0.0;
                 labels.push_back(label(method, terminatorOffset, bend, triangles, cli));
                 pictures.push_back(std::move(r.picture));
             }
