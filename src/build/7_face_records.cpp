@@ -134,6 +134,21 @@ double lowestVertexNormal(const FieldStorage& storage, const PhongFace& record, 
     return lowest;
 }
 
+// The largest absolute component of vector(i) over i in [0, count), as a double, chunk by chunk:
+// a maximum does not depend on where the chunks are cut. 0 for no items. The meshes' int16 and
+// int8 scales (BSpline's edge details, Cubic's edge controls) come from it.
+template <class Vector>
+double largestComponent(unsigned threads, std::size_t count, Vector&& vector) {
+    Buffer<double> largest(chunkCount(threads, count), 0.0);
+    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const auto v = vector(i);
+            for (int k = 0; k < 3; ++k) largest[chunk] = std::max(largest[chunk], std::abs(double(v[k])));
+        }
+    });
+    return *std::max_element(largest.begin(), largest.end());
+}
+
 }  // namespace
 
 void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsigned threads) {
@@ -192,17 +207,8 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
 
 void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                          std::span<const EdgeDetail> details, unsigned threads) {
-    // The largest values, chunk by chunk: a maximum does not depend on the order.
-    Buffer<double> mids(chunkCount(threads, details.size()), 0.0), skews(mids.size(), 0.0);
-    forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        for (std::size_t c = begin; c < end; ++c)
-            for (int i = 0; i < 3; ++i) {
-                mids[chunk] = std::max(mids[chunk], std::abs(double(details[c].mid[i])));
-                skews[chunk] = std::max(skews[chunk], std::abs(double(details[c].skew[i])));
-            }
-    });
-    const double largestMid = *std::max_element(mids.begin(), mids.end());
-    const double largestSkew = *std::max_element(skews.begin(), skews.end());
+    const double largestMid = largestComponent(threads, details.size(), [&](std::size_t c) { return details[c].mid; });
+    const double largestSkew = largestComponent(threads, details.size(), [&](std::size_t c) { return details[c].skew; });
     storage.midScale = float(largestMid / double(kInt16Max));
     storage.skewScale = float(largestSkew / double(kInt8Max));
 
@@ -239,12 +245,8 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
 
 void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                        const CubicControls& controls, unsigned threads) {
-    Buffer<double> largest(chunkCount(threads, controls.edge.size()), 0.0);
-    forEachChunk(threads, controls.edge.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        for (std::size_t c = begin; c < end; ++c)
-            for (int i = 0; i < 3; ++i) largest[chunk] = std::max(largest[chunk], std::abs(controls.edge[c][i]));
-    });
-    storage.edgeScale = float(*std::max_element(largest.begin(), largest.end()) / double(kInt16Max));
+    const double largestEdge = largestComponent(threads, controls.edge.size(), [&](std::size_t c) { return controls.edge[c]; });
+    storage.edgeScale = float(largestEdge / double(kInt16Max));
 
     storage.cubic.resize(storage.faceCount);
     ClampedFaces clamped(threads, storage.faceCount);
