@@ -22,20 +22,15 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 
     // The half-edges with two distinct ends, in increasing order: each chunk counts its own, then
     // writes them at its place.
+    auto isLive = [&](std::size_t h) { return lo(std::uint32_t(h)) != hi(std::uint32_t(h)); };
     Buffer<std::uint32_t> live;
     {
-        Buffer<std::uint32_t> offset(chunkCount(threads, cornerCount) + 1, 0);
-        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-            std::uint32_t n = 0;
-            for (auto h = std::uint32_t(begin); h < end; ++h) n += lo(h) != hi(h);
-            offset[chunk + 1] = n;
-        });
-        for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+        const Buffer<std::uint32_t> offset = keptBeforeChunks(threads, cornerCount, isLive);
         live.resize(offset.back());
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
             std::uint32_t at = offset[chunk];
             for (auto h = std::uint32_t(begin); h < end; ++h)
-                if (lo(h) != hi(h)) live[at++] = h;
+                if (isLive(h)) live[at++] = h;
         });
     }
 
@@ -52,13 +47,7 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     auto starts = [&](std::size_t i) {
         return i == 0 || lo(sorted[i]) != lo(sorted[i - 1]) || hi(sorted[i]) != hi(sorted[i - 1]);
     };
-    Buffer<std::uint32_t> edgesBefore(chunkCount(threads, sorted.size()) + 1, 0);
-    forEachChunk(threads, sorted.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::uint32_t n = 0;
-        for (std::size_t i = begin; i < end; ++i) n += starts(i);
-        edgesBefore[chunk + 1] = n;
-    });
-    for (std::size_t i = 1; i < edgesBefore.size(); ++i) edgesBefore[i] += edgesBefore[i - 1];
+    const Buffer<std::uint32_t> edgesBefore = keptBeforeChunks(threads, sorted.size(), starts);
     topology.first.resize(std::size_t(edgesBefore.back()) + 1);
     forEachChunk(threads, sorted.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t edge = edgesBefore[chunk];  // edges started before this chunk

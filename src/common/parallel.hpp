@@ -81,6 +81,21 @@ std::size_t findFirst(unsigned threads, std::size_t count, Bad&& bad) {
     return *std::min_element(first.begin(), first.end());
 }
 
+/// For each chunk of forEachChunk(threads, count, ...), how many i before it have kept(i); one
+/// more entry, the last, is the total. With it each chunk places or numbers its kept items as a
+/// single pass over [0, count) would, whatever the thread count.
+template <class Kept>
+Buffer<std::uint32_t> keptBeforeChunks(unsigned threads, std::size_t count, Kept&& kept) {
+    Buffer<std::uint32_t> before(chunkCount(threads, count) + 1, 0);
+    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t n = 0;
+        for (std::size_t i = begin; i < end; ++i) n += kept(i) ? 1u : 0u;
+        before[chunk + 1] = n;
+    });
+    for (std::size_t i = 1; i < before.size(); ++i) before[i] += before[i - 1];
+    return before;
+}
+
 /// Stable counting sort of the items item(i), i in [0, count), by key(item) in [0, keyCount),
 /// chunk by chunk: each chunk counts its keys, the counts are summed key by key in chunk order,
 /// and each chunk scatters its items to their places, so the result (items grouped by key, in
