@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Times the per-hit evaluation of another commit beside this tree's, in one run on one machine:
-# builds both versions' benchmarks (Release), runs them in alternation ROUNDS times, and prints the
-# median ns per hit of each evaluation benchmark for both, with their ratio. For changes that
-# must not cost speed (docs/layout.md, "Hiding the internals").
+# Times the per-hit evaluation (or the build) of another commit beside this tree's, in one run on
+# one machine: builds both versions' benchmarks (Release), runs them in alternation ROUNDS times,
+# and prints the median ns per hit of each evaluation benchmark (ms per build of each BM_Build) for
+# both, with their ratio. For changes that must not cost speed (docs/layout.md, "Hiding the
+# internals"); e.g. scripts/compare-evaluation.sh dc705f9 5 'BM_Build/Phong/' for the build.
 # Usage: scripts/compare-evaluation.sh REV [ROUNDS (default 7)] [FILTER (Google Benchmark regex)]
 #        SUMMARY_ONLY=1 scripts/compare-evaluation.sh REV ROUNDS   (the table again from the last runs)
 set -euo pipefail
@@ -47,13 +48,18 @@ old_names = ["Flat", "Phong", "BSpline", "PN"]
 def normalize(name):
     return re.sub(r"method:(\d)", lambda m: old_names[int(m.group(1))], name)
 times = {"old": {}, "current": {}}
+UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to ms
 for r in range(rounds):
     for side in times:
         for b in json.load(open(f"{work}/round{r}-{side}.json"))["benchmarks"]:
-            times[side].setdefault(normalize(b["name"]), []).append(b["ns_per_eval"] * 1e9)  # a counter in seconds
+            # ns_per_eval is a counter in seconds; benchmarks without it (BM_Build) give their time per
+            # iteration, in ms here.
+            value = b["ns_per_eval"] * 1e9 if "ns_per_eval" in b else b["real_time"] * UNIT[b["time_unit"]]
+            times[side].setdefault(normalize(b["name"]), []).append(value)
 # Medians, and minima: on a shared machine scattered hits can run in two modes (one about twice
 # the other, in either version), and the fastest round is the cost without interference.
-print(f"ns per hit over {rounds} alternating rounds: median and minimum; ratio = this tree / {rev}")
+print(f"ns per hit (BM_Evaluate*) or ms per build (BM_Build) over {rounds} alternating rounds: median and minimum;"
+      f" ratio = this tree / {rev}")
 print(f"{'benchmark':52} {'median':>8} {'this':>8} {'ratio':>6}   {'min':>8} {'this':>8} {'ratio':>6}")
 for name in sorted(times["current"]):
     if name not in times["old"]:
