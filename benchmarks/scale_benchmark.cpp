@@ -304,7 +304,7 @@ void registerAll(bool with16m) {
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime();
 #endif
-    for (const Method m : {Method::Phong, Method::BSpline})
+    for (const Method m : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic})
         benchmark::RegisterBenchmark(runName("BM_EvaluateThreads", m).c_str(), BM_EvaluateThreads, m)
             ->ArgNames({"coherent"})
             ->Arg(0)

@@ -220,7 +220,7 @@ def main():
     w("")
     w("| method | hits | 1 thread | 2 threads | scaling |")
     w("|---|---|---|---|---|")
-    for method in ("Phong", "BSpline"):
+    for method in ("Phong", "PN", "BSpline", "Cubic"):
         for coherent in (1, 0):
             rates = {}
             for k, b in runs.items():
