@@ -11,6 +11,8 @@
 #include <exception>
 #include <span>
 #include <thread>
+#include "common/buffer.hpp"
+
 #include <vector>
 
 namespace bsnormal::detail {
@@ -79,20 +81,35 @@ std::size_t findFirst(unsigned threads, std::size_t count, Bad&& bad) {
     return *std::min_element(first.begin(), first.end());
 }
 
+/// For each chunk of forEachChunk(threads, count, ...), how many i before it have kept(i); one
+/// more entry, the last, is the total. With it each chunk places or numbers its kept items as a
+/// single pass over [0, count) would, whatever the thread count.
+template <class Kept>
+Buffer<std::uint32_t> keptBeforeChunks(unsigned threads, std::size_t count, Kept&& kept) {
+    Buffer<std::uint32_t> before(chunkCount(threads, count) + 1, 0);
+    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t n = 0;
+        for (std::size_t i = begin; i < end; ++i) n += kept(i) ? 1u : 0u;
+        before[chunk + 1] = n;
+    });
+    for (std::size_t i = 1; i < before.size(); ++i) before[i] += before[i - 1];
+    return before;
+}
+
 /// Stable counting sort of the items item(i), i in [0, count), by key(item) in [0, keyCount),
 /// chunk by chunk: each chunk counts its keys, the counts are summed key by key in chunk order,
 /// and each chunk scatters its items to their places, so the result (items grouped by key, in
 /// their input order within a key) is the one sequential sort's. `start`, if given, receives the
 /// first position of each key (keyCount + 1 entries).
 template <class Item, class Key>
-std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
-                                              Key key, std::vector<std::uint32_t>* start = nullptr) {
+Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
+                                              Key key, Buffer<std::uint32_t>* start = nullptr) {
     // Each chunk holds a count per key: a few chunks only, so that this stays O(V) in memory.
     const unsigned sortThreads = std::min(threads, 8u);
     const std::size_t n = chunkCount(sortThreads, count);
-    std::vector<std::vector<std::uint32_t>> offset(n);
+    std::vector<Buffer<std::uint32_t>> offset(n);
     forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::vector<std::uint32_t>& counts = offset[chunk];
+        Buffer<std::uint32_t>& counts = offset[chunk];
         counts.assign(keyCount, 0);
         for (std::size_t i = begin; i < end; ++i) ++counts[key(item(i))];
     });
@@ -107,9 +124,9 @@ std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t coun
         }
     }
     if (start) (*start)[keyCount] = running;
-    std::vector<std::uint32_t> sorted(count);
+    Buffer<std::uint32_t> sorted(count);
     forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::vector<std::uint32_t>& next = offset[chunk];
+        Buffer<std::uint32_t>& next = offset[chunk];
         for (std::size_t i = begin; i < end; ++i) {
             const std::uint32_t x = item(i);
             sorted[next[key(x)]++] = x;
@@ -120,17 +137,17 @@ std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::size_t coun
 
 /// stableCountingSort of a list of items.
 template <class Key>
-std::vector<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
+Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
                                               std::size_t keyCount, Key key,
-                                              std::vector<std::uint32_t>* start = nullptr) {
+                                              Buffer<std::uint32_t>* start = nullptr) {
     return stableCountingSort(threads, items.size(), [items](std::size_t i) { return items[i]; }, keyCount, key, start);
 }
 
 /// The indices 0 .. count - 1 grouped by key(index) in [0, keyCount), increasing within a group;
 /// group k is sorted[start[k]] .. sorted[start[k + 1] - 1].
 template <class Key>
-std::vector<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
-                                      std::vector<std::uint32_t>& start) {
+Buffer<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
+                                      Buffer<std::uint32_t>& start) {
     return stableCountingSort(threads, count, [](std::size_t i) { return static_cast<std::uint32_t>(i); }, keyCount, key,
                               &start);
 }
