@@ -190,25 +190,34 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         });
     }
 
-    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d| (in the
-    // fit's order, on one thread: the sums are order-dependent).
+    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|. The rows'
+    // squares in parallel (-1: the row does not count), their sums per group on one thread, in
+    // corner order (order-dependent in floating point).
     Buffer<double> residual(groups, 0.0);
     {
+        Buffer<double> rowSquare(2 * cornerCount, -1.0);
+        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t c = begin; c < end; ++c)
+                for (int side = 0; side < 2; ++side) {
+                    const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
+                    const glm::dvec3 e = position(j) - position(c);
+                    const double ee = glm::dot(e, e);
+                    if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
+                    const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                    const double l = glm::length(d);
+                    if (!(l > kCubicSmallestStep)) continue;
+                    const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
+                    if (std::isfinite(rho)) rowSquare[2 * c + std::size_t(side)] = rho * rho;
+                }
+        });
         Buffer<double> squares(groups, 0.0);
         Buffer<std::uint32_t> rows(groups, 0);
         for (std::size_t c = 0; c < cornerCount; ++c)
             for (int side = 0; side < 2; ++side) {
-                const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
-                const glm::dvec3 e = position(j) - position(c);
-                const double ee = glm::dot(e, e);
-                if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
-                const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
-                const double l = glm::length(d);
-                if (!(l > kCubicSmallestStep)) continue;
+                const double square = rowSquare[2 * c + std::size_t(side)];
+                if (!(square >= 0.0)) continue;
                 const std::uint32_t g = groupOf(c);
-                const double rho = glm::length(jacobian[g] * e - d) / l;
-                if (!std::isfinite(rho)) continue;
-                squares[g] += rho * rho;
+                squares[g] += square;
                 ++rows[g];
             }
         for (std::size_t g = 0; g < groups; ++g) residual[g] = rows[g] ? std::sqrt(squares[g] / double(rows[g])) : 0.0;
