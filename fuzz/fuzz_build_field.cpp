@@ -376,8 +376,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // second build's vertex normals a check that joining is idempotent.
     const bool join = options.seams == SeamJoining::SamePositions ||
                       (options.seams == SeamJoining::SameNormals && !normals.empty());
-    std::vector<glm::uvec3> joined = join ? detail::joinSeams(positions, triangles, normals) : std::vector<glm::uvec3>{};
-    if (joined.empty()) joined = triangles;
+    detail::Buffer<glm::uvec3> joined;
+    if (join) joined = detail::joinSeams(positions, triangles, normals);
+    if (joined.empty()) joined.assign(triangles.begin(), triangles.end());
     checkContinuity(field, MeshView{positions, joined, normals}, options);
     return 0;
 }
