@@ -4,74 +4,201 @@
 
 #include <glm/geometric.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace bsnormal::detail {
 namespace {
 
-struct DisjointSets {
-    Buffer<std::uint32_t> parent;
-    explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+// Union-find over the corners whose every root is the smallest corner of its set: a union links
+// the larger root under the smaller one. The partition does not depend on the order of the unions,
+// and the roots are then each set's minimum, so the result is the same whichever thread joins
+// what first. With several threads the parent links are atomic: a link is a compare-and-swap on
+// a root (retried if another thread linked it first), and path halving stores an ancestor, which
+// stays an ancestor whatever other threads do (a set's tree only ever grows), so every link a
+// thread reads, however stale, points to a smaller corner of the same set.
+class CornerSets {
+public:
+    CornerSets(std::size_t n, unsigned threads) : parent_(n) {
+        forEachChunk(threads, n, [&](std::size_t begin, std::size_t end, std::size_t) {
+            std::iota(parent_.begin() + std::ptrdiff_t(begin), parent_.begin() + std::ptrdiff_t(end), std::uint32_t(begin));
+        });
+    }
+
+    template <bool Concurrent>
+    void unite(std::uint32_t a, std::uint32_t b) {
+        for (;;) {
+            a = find<Concurrent>(a);
+            b = find<Concurrent>(b);
+            if (a == b) return;
+            if (b < a) std::swap(a, b);
+            if constexpr (Concurrent) {
+                std::uint32_t expected = b;  // still a root?
+                if (std::atomic_ref<std::uint32_t>(parent_[b]).compare_exchange_weak(expected, a, std::memory_order_relaxed))
+                    return;
+            } else {
+                parent_[b] = a;
+                return;
+            }
+        }
+    }
+
+    /// The root of x's set; once no union runs any more, the smallest corner of the set.
+    template <bool Concurrent>
     std::uint32_t find(std::uint32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];  // path halving
+        for (;;) {
+            const std::uint32_t p = load<Concurrent>(x);
+            if (p == x) return x;
+            const std::uint32_t g = load<Concurrent>(p);
+            if (g == p) return p;
+            // Path halving.
+            if constexpr (Concurrent) std::atomic_ref<std::uint32_t>(parent_[x]).store(g, std::memory_order_relaxed);
+            else parent_[x] = g;
+            x = g;
+        }
+    }
+
+    /// The root of x's set without shortening paths (several threads may read at once).
+    std::uint32_t root(std::uint32_t x) const {
+        while (parent_[x] != x) x = parent_[x];
         return x;
     }
-    void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a < b) parent[b] = a;
-        else if (b < a) parent[a] = b;
+
+    Buffer<std::uint32_t>& parents() { return parent_; }
+
+private:
+    template <bool Concurrent>
+    std::uint32_t load(std::uint32_t x) {
+        if constexpr (Concurrent) return std::atomic_ref<std::uint32_t>(parent_[x]).load(std::memory_order_relaxed);
+        else return parent_[x];
     }
+
+    Buffer<std::uint32_t> parent_;
 };
 
 }  // namespace
 
-bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
-                  const FaceGeometry& geometry, double creaseAngleRadians) {
+namespace {
+// Above a right angle (pi / 2 = 1.5708) by far more than any rounding of atan2.
+constexpr double kSureRightAngle = 1.6;
+}  // namespace
+
+bool isJoinableEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles) {
     const auto halfEdges = topology.halfEdgesOf(edge);
     if (halfEdges.size() != 2) return false;
     const std::uint32_t h1 = halfEdges[0], h2 = halfEdges[1];
-    const std::uint32_t f1 = h1 / 3, f2 = h2 / 3;
-    if (f1 == f2 || geometry.degenerate(f1) || geometry.degenerate(f2)) return false;
-    if (vertexAt(triangles, h1) != vertexAt(triangles, nextCorner(h2))) return false;  // same direction
+    return h1 / 3 != h2 / 3 && vertexAt(triangles, h1) == vertexAt(triangles, nextCorner(h2));  // opposite directions
+}
+
+bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
+                  const FaceGeometry& geometry, double creaseAngleRadians) {
+    if (!isJoinableEdge(topology, edge, triangles)) return false;
+    const auto halfEdges = topology.halfEdgesOf(edge);
+    const std::uint32_t f1 = halfEdges[0] / 3, f2 = halfEdges[1] / 3;
+    if (geometry.degenerate(f1) || geometry.degenerate(f2)) return false;
     const glm::dvec3& n1 = geometry.normal[f1];
     const glm::dvec3& n2 = geometry.normal[f2];
+    // Unit normals at a non-negative dot product are at most a right angle apart, whatever atan2's
+    // rounding: below any crease angle of kSureRightAngle or more, without the atan2.
+    if (creaseAngleRadians >= kSureRightAngle && glm::dot(n1, n2) >= 0.0) return true;
     // atan2 keeps small angles accurate, where acos of the dot product would not.
     const double dihedral = std::atan2(glm::length(glm::cross(n1, n2)), glm::dot(n1, n2));
     return dihedral <= creaseAngleRadians;
 }
 
-Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology,
-              const FaceGeometry& geometry, double creaseAngleRadians, unsigned threads) {
+namespace {
+
+// The fans of the corners joined across the edges with joins[e] set (edge e is joinable).
+Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topology,
+                std::span<const std::uint8_t> joins, unsigned threads) {
     const std::size_t cornerCount = triangles.size() * 3;
-    // Which edges are smooth (the dihedral angles: most of the work) in parallel; the joins, whose
-    // result does not depend on their order, on one thread.
+    CornerSets sets(cornerCount, threads);
+    const auto join = [&]<bool Concurrent>(std::size_t begin, std::size_t end) {
+        for (auto e = std::uint32_t(begin); e < end; ++e) {
+            if (!joins[e]) continue;
+            const auto halfEdges = topology.halfEdgesOf(e);
+            // h1 runs a -> b, h2 runs b -> a: join the corners at a, and the corners at b.
+            const std::uint32_t h1 = halfEdges[0], h2 = halfEdges[1];
+            sets.unite<Concurrent>(h1, nextCorner(h2));
+            sets.unite<Concurrent>(nextCorner(h1), h2);
+        }
+    };
+    if (chunkCount(threads, joins.size()) == 1) join.template operator()<false>(0, joins.size());
+    else
+        forEachChunk(threads, joins.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+            join.template operator()<true>(begin, end);
+        });
+
+    // Fans are numbered in the order of their smallest corner, their set's root: each chunk
+    // counts its roots, the counts are summed in chunk order, and each chunk numbers its roots
+    // from there. fanOfCorner holds each corner's root until the roots have their numbers.
+    Fans fans;
+    fans.fanOfCorner.resize(cornerCount);
+    const std::size_t chunks = chunkCount(threads, cornerCount);
+    Buffer<std::uint32_t> fansBefore(chunks + 1, 0);
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t roots = 0;
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            const std::uint32_t root = sets.root(c);
+            fans.fanOfCorner[c] = root;
+            roots += root == c;
+        }
+        fansBefore[chunk + 1] = roots;
+    });
+    for (std::size_t i = 1; i <= chunks; ++i) fansBefore[i] += fansBefore[i - 1];
+    fans.vertexOfFan.resize(fansBefore[chunks]);
+    Buffer<std::uint32_t>& fanOfRoot = sets.parents();  // the links are no longer needed
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t fan = fansBefore[chunk];
+        for (auto c = std::uint32_t(begin); c < end; ++c)
+            if (fans.fanOfCorner[c] == c) {
+                fanOfRoot[c] = fan;
+                fans.vertexOfFan[fan++] = vertexAt(triangles, c);
+            }
+    });
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = fanOfRoot[fans.fanOfCorner[c]];
+    });
+    return fans;
+}
+
+}  // namespace
+
+CornerGroups groupCornersByFan(const Fans& fans, unsigned threads) {
+    CornerGroups groups;
+    groups.corners = groupByKey(
+        threads, fans.fanOfCorner.size(), fans.count(), [&](std::uint32_t c) { return fans.fanOfCorner[c]; },
+        groups.start);
+    return groups;
+}
+
+Fans findJoinableFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology, unsigned threads) {
+    Buffer<std::uint8_t> joinable(topology.edgeCount());
+    forEachChunk(threads, joinable.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto e = std::uint32_t(begin); e < end; ++e) joinable[e] = isJoinableEdge(topology, e, triangles);
+    });
+    Fans fans = fansAcross(triangles, topology, joinable, threads);
+    fans.byFan = groupCornersByFan(fans, threads);
+    return fans;
+}
+
+Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology, const FaceGeometry& geometry,
+              double creaseAngleRadians, unsigned threads, const Fans* joinableFans) {
+    // Which edges are smooth (the dihedral angles), in parallel; with the joinable fans at hand,
+    // whether every joinable edge is smooth, when the fans are those.
     Buffer<std::uint8_t> smooth(topology.edgeCount());
     forEachChunk(threads, smooth.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e)
             smooth[e] = isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians);
     });
-    DisjointSets sets(cornerCount);
-    for (std::uint32_t e = 0; e < topology.edgeCount(); ++e) {
-        if (!smooth[e]) continue;
-        const auto halfEdges = topology.halfEdgesOf(e);
-        // h1 runs a -> b, h2 runs b -> a: join the corners at a, and the corners at b.
-        const std::uint32_t h1 = halfEdges[0], h2 = halfEdges[1];
-        sets.unite(h1, nextCorner(h2));
-        sets.unite(nextCorner(h1), h2);
-    }
-
-    Fans fans;
-    fans.fanOfCorner.assign(cornerCount, kNone);
-    for (std::uint32_t c = 0; c < cornerCount; ++c) {
-        const std::uint32_t root = sets.find(c);
-        if (fans.fanOfCorner[root] == kNone) {  // roots are the smallest corner of their set
-            fans.fanOfCorner[root] = static_cast<std::uint32_t>(fans.vertexOfFan.size());
-            fans.vertexOfFan.push_back(vertexAt(triangles, c));
-        }
-        fans.fanOfCorner[c] = fans.fanOfCorner[root];
-    }
+    if (joinableFans &&
+        findFirst(threads, smooth.size(), [&](std::size_t e) {
+            return !smooth[e] && isJoinableEdge(topology, std::uint32_t(e), triangles);
+        }) == smooth.size())
+        return *joinableFans;
+    Fans fans = fansAcross(triangles, topology, smooth, threads);
     return fans;
 }
 

@@ -43,6 +43,12 @@ bool aboveFace(const glm::dvec3& normal, const glm::dvec3& faceNormal) {
     return glm::dot(normal, faceNormal) >= kFoldMargin;
 }
 
+// The rules below only ever split fans, and a fan split in two or more adds fans: with the count
+// unchanged, no fan was split and the corner groups still hold; otherwise they are freed.
+void dropStaleCornerGroups(Fans& fans) {
+    if (!fans.hasCornerGroups()) fans.byFan = {};
+}
+
 // A new fan of `vertex` with the given normal; returns its number.
 std::uint32_t addFan(Fans& fans, std::uint32_t vertex, const glm::dvec3& normal) {
     fans.vertexOfFan.push_back(vertex);
@@ -209,6 +215,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
             if (!folded(std::uint32_t(c))) continue;
             fans.fanOfCorner[c] = addFan(fans, fans.vertexOfFan[fans.fanOfCorner[c]], geometry.normal[c / 3]);
         }
+        dropStaleCornerGroups(fans);
         return;
     }
 
@@ -219,9 +226,10 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     fans.normal.resize(fans.count());
     Buffer<std::uint8_t> cancelled(fans.count(), 0);
     {
-        Buffer<std::uint32_t> start;
-        const Buffer<std::uint32_t> byFan = groupByKey(
-            threads, fans.fanOfCorner.size(), fans.count(), [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, start);
+        // Kept in the fans: step 6 reads the same groups wherever no fan is split below.
+        if (!fans.hasCornerGroups()) fans.byFan = groupCornersByFan(fans, threads);
+        const Buffer<std::uint32_t>& start = fans.byFan.start;
+        const Buffer<std::uint32_t>& byFan = fans.byFan.corners;
         forEachChunk(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
                 glm::dvec3 sum(0.0);
@@ -271,7 +279,10 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
         if (!isFolded[fan]) folded.push_back(fan);
         isFolded[fan] = true;
     }
-    if (folded.empty()) return;
+    if (folded.empty()) {
+        dropStaleCornerGroups(fans);
+        return;
+    }
     std::sort(folded.begin(), folded.end());
 
     // The corners of the folded fans, grouped by fan (a counting sort over those fans only).
@@ -291,6 +302,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     FoldSplitter splitter(fans, triangles, geometry, topology, creaseAngleRadians, weights);
     for (std::size_t i = 0; i < folded.size(); ++i)
         splitter.split(folded[i], {corners.data() + start[i], corners.data() + start[i + 1]});
+    dropStaleCornerGroups(fans);
 }
 
 }  // namespace bsnormal::detail

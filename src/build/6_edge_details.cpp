@@ -78,9 +78,11 @@ public:
         : positions_(positions), fans_(fans) {
         const std::size_t fanCount = fans.count();
         // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
-        Buffer<std::uint32_t> cornerStart;
-        const Buffer<std::uint32_t> cornersByFan = groupByKey(
-            threads, fans.fanOfCorner.size(), fanCount, [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, cornerStart);
+        // Step 5's groups where it split no fan.
+        const CornerGroups regrouped = fans.hasCornerGroups() ? CornerGroups{} : groupCornersByFan(fans, threads);
+        const CornerGroups& groups = fans.hasCornerGroups() ? fans.byFan : regrouped;
+        const Buffer<std::uint32_t>& cornerStart = groups.start;
+        const Buffer<std::uint32_t>& cornersByFan = groups.corners;
 
         // Each corner of a fan contributes its face's two other corners; straightness is a
         // question about the surface, so it is measured in the plane of the fan's faces (their

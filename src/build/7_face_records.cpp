@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -183,6 +184,7 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
                 lowest = std::min({lowest, glm::dot(nk, ng), glm::dot(stored, ng)});
             }
             // All six Bernstein coefficients are non-negative on the triangle.
+            std::fill(std::begin(r.padding), std::end(r.padding), std::uint8_t(0));  // resize left it unwritten
             r.flags = 0;
             if (lowest < kSafeMargin) clamped.mark(chunk, r.flags, f);
         }

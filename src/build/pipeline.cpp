@@ -19,7 +19,8 @@ namespace bsnormal::detail {
 std::size_t PreparedTopology::memoryBytes() const {
     return triangles.capacity() * sizeof(glm::uvec3) +
            (edges.edgeOfHalfEdge.capacity() + edges.first.capacity() + edges.halfEdges.capacity() +
-            firstHalfEdge.capacity()) *
+            firstHalfEdge.capacity() + joinableFans.fanOfCorner.capacity() + joinableFans.vertexOfFan.capacity() +
+            joinableFans.byFan.corners.capacity() + joinableFans.byFan.start.capacity()) *
                sizeof(std::uint32_t);
 }
 
@@ -30,6 +31,7 @@ PreparedTopology prepareTopology(std::span<const glm::uvec3> triangles, std::siz
     prepared.vertexCount = vertexCount;
     prepared.edges = buildEdgeTopology(triangles, vertexCount, threads);
     prepared.firstHalfEdge = firstHalfEdgeOfEdges(prepared.edges, threads);
+    prepared.joinableFans = findJoinableFans(triangles, prepared.edges, threads);
     return prepared;
 }
 
@@ -67,10 +69,13 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     }
 
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
-    Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads);
+    // A refit's topology holds the fans across every joinable edge: they are the fans wherever
+    // every such edge is smooth.
+    Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads, prepared ? &prepared->joinableFans : nullptr);
     // The fold rule regroups the corners of folded fans by the smooth edges between them.
     computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
                          crease, threads);
+    if (options.method != Method::BSpline) fans.byFan = {};  // only the B-spline's step 6 reads them
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
     // once, not per face.

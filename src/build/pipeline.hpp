@@ -2,6 +2,7 @@
 // A build, start to end: the steps of src/build/ in the order their file names give.
 
 #include "build/2_topology.hpp"
+#include "build/4_fans.hpp"
 #include "eval/records.hpp"
 
 #include <bsnormal/mesh_view.hpp>
@@ -17,12 +18,15 @@ namespace bsnormal::detail {
 
 /// What a build computes from the triangles alone (bsnormal::Topology keeps it for refits): the
 /// triangles themselves (to check that a refit gets the same ones), the vertex count, step 2's
-/// topology and the B-spline's first half-edge of every edge.
+/// topology, the B-spline's first half-edge of every edge, and the fans across every joinable
+/// edge with their corners grouped (step 4's result, and step 5's groups, wherever every
+/// joinable edge is smooth).
 struct PreparedTopology {
     Buffer<glm::uvec3> triangles;
     std::size_t vertexCount = 0;
     EdgeTopology edges;
     Buffer<std::uint32_t> firstHalfEdge;
+    Fans joinableFans;  // without normals
 
     std::size_t memoryBytes() const;
 };

@@ -11,6 +11,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace bsnormal::detail {
@@ -32,6 +34,17 @@ struct BufferAllocator {
     BufferAllocator(const BufferAllocator<U>&) noexcept {}
     T* allocate(std::size_t n) { return static_cast<T*>(allocateBuffer(n * sizeof(T), alignof(T))); }
     void deallocate(T* p, std::size_t n) noexcept { releaseBuffer(p, n * sizeof(T), alignof(T)); }
+    /// Default-initializes, as `new U` does: Buffer<T>(n) and resize(n) leave trivial elements
+    /// unwritten (the parallel loop that fills them touches their pages first, on its own thread,
+    /// instead of a memset on the calling thread); a value, Buffer<T>(n, x), still fills.
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
     template <class U>
     bool operator==(const BufferAllocator<U>&) const noexcept {
         return true;

@@ -240,3 +240,78 @@ TEST_CASE("Refit: other triangles, another vertex count or bad triangles are rej
         CHECK(message == "bsnormal: triangle 321 refers to vertex 5000, but the mesh has 1024 vertices");
     }
 }
+
+namespace {
+
+// A torus with holes (boundary edges), a repeated face (non-manifold edges) and a face wound the
+// other way, and poses of it that change which edges are smooth and which fans fold: the rest
+// pose; bent past the crease angle along a ridge; dented (vertices pushed in through the surface:
+// fans folded over); with a fin folded flat (two faces back to back: a cancelled fan); with
+// collapsed faces (degenerate).
+struct Poses {
+    Mesh rest;
+    std::vector<std::pair<std::string, Mesh>> poses;
+};
+
+Poses refitPoses() {
+    Poses out;
+    Mesh mesh = suite::irregularTorus(160, 48, 11).mesh;
+    for (std::size_t t = 0; t < mesh.triangles.size(); t += 157) mesh.triangles[t] = mesh.triangles[t + 1];  // holes, repeats
+    std::swap(mesh.triangles[999][1], mesh.triangles[999][2]);
+    out.rest = mesh;
+    Mesh ridge = mesh, dented = mesh, fin = mesh, collapsed = mesh;
+    for (glm::vec3& p : ridge.positions) p.z += 1.5f * std::abs(p.x);
+    for (std::size_t v = 0; v < dented.positions.size(); v += 29) dented.positions[v] *= 0.8f;
+    // A fin: the two faces of an edge folded onto each other (their third vertices made one).
+    for (std::size_t t = 500; t < fin.triangles.size(); t += 2003) {
+        const glm::uvec3 a = fin.triangles[t];
+        for (std::size_t u = 0; u < fin.triangles.size(); ++u) {
+            const glm::uvec3 b = fin.triangles[u];
+            for (int k = 0; k < 3; ++k)
+                if (u != t && b[k] == a[1] && b[(k + 1) % 3] == a[0]) fin.positions[b[(k + 2) % 3]] = fin.positions[a[2]];
+        }
+    }
+    for (std::size_t t = 0; t < collapsed.triangles.size(); t += 53)
+        collapsed.positions[collapsed.triangles[t][2]] = collapsed.positions[collapsed.triangles[t][0]];
+    out.poses = {{"rest", mesh}, {"ridge past the crease", ridge}, {"rest again", mesh}, {"dented (folds)", dented},
+                 {"fin (cancelled fans)", fin},   {"collapsed faces", collapsed}, {"rest at the end", mesh}};
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("Refit: one Topology through poses whose smooth edges, folds and cancelled fans change gives each pose's fresh build",
+          "[parallel]") {
+    const Poses poses = refitPoses();
+    const Topology topology(poses.rest.triangles, poses.rest.positions.size(), 2);
+    for (const Method method : test::kMethods)
+        for (const float crease : {180.0f, 50.0f})
+            for (const unsigned threads : {1u, 3u})
+                for (const auto& [name, pose] : poses.poses)
+                    for (const bool supplied : {false, true}) {
+                        INFO(name << ", method " << toString(method) << ", crease " << crease << ", threads " << threads
+                                  << ", supplied " << supplied);
+                        Options options{method, VertexWeighting::Angle, crease};
+                        options.threads = threads;
+                        const MeshView view = supplied ? pose.view() : pose.viewWithoutNormals();
+                        CHECK(differences(NormalField::build(view, options), NormalField::build(view, topology, options)) == 0);
+                    }
+}
+
+TEST_CASE("Parallel build and refit: meshes with boundaries, non-manifold edges, folds and cancelled fans, 1 and 2 threads",
+          "[concurrency]") {
+    // Under ThreadSanitizer too (scripts/check-robustness.sh): the fans' concurrent union-find and
+    // their numbering on the meshes where sets are many and small.
+    const Poses poses = refitPoses();
+    const Topology topology(poses.rest.triangles, poses.rest.positions.size(), 2);
+    for (const Method method : {Method::Phong, Method::BSpline})
+        for (const auto& [name, pose] : poses.poses) {
+            INFO(name << ", method " << toString(method));
+            Options one{method, VertexWeighting::Angle, 50.0f};
+            Options two = one;
+            two.threads = 2;
+            const NormalField reference = NormalField::build(pose.viewWithoutNormals(), one);
+            CHECK(differences(reference, NormalField::build(pose.viewWithoutNormals(), two)) == 0);
+            CHECK(differences(reference, NormalField::build(pose.viewWithoutNormals(), topology, two)) == 0);
+        }
+}

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <numbers>
 #include <set>
 
@@ -66,4 +67,99 @@ TEST_CASE("findFans: inconsistent winding is a hard edge", "[topology]") {
     const EdgeTopology t = buildEdgeTopology(tris, 4);
     const FaceGeometry g = computeFaceGeometry(p, tris);
     CHECK(findFans(tris, t, g, std::numbers::pi).count() == 6);
+}
+
+namespace {
+
+// An 80 x 80 grid of quads (two triangles each) over z = height(x, y), with what the fans must
+// survive: its boundary, a face wound the other way, and a face repeated (three faces on each of
+// its edges, non-manifold). 12.8K faces: several chunks for 3 threads.
+struct Grid {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::uvec3> triangles;
+};
+
+template <class Height>
+Grid grid(Height height) {
+    constexpr std::uint32_t n = 80;
+    Grid g;
+    for (std::uint32_t j = 0; j <= n; ++j)
+        for (std::uint32_t i = 0; i <= n; ++i) {
+            const float x = float(i) / n - 0.5f, y = float(j) / n - 0.5f;
+            g.positions.emplace_back(x, y, height(x, y));
+        }
+    for (std::uint32_t j = 0; j < n; ++j)
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            g.triangles.push_back({a, b, d});
+            g.triangles.push_back({a, d, c});
+        }
+    std::swap(g.triangles[3001][1], g.triangles[3001][2]);
+    g.triangles.push_back(g.triangles[7000]);
+    return g;
+}
+
+bool sameFans(const Fans& a, const Fans& b) { return a.fanOfCorner == b.fanOfCorner && a.vertexOfFan == b.vertexOfFan; }
+
+}  // namespace
+
+TEST_CASE("findFans: the joinable fans are reused where every joinable edge is smooth, and only there", "[topology]") {
+    const auto wave = [](float x, float y) { return 0.05f * std::sin(6.0f * x) * std::cos(5.0f * y); };
+    const Grid rest = grid(wave);
+    const EdgeTopology t = buildEdgeTopology(rest.triangles, rest.positions.size());
+    for (const unsigned threads : {1u, 3u}) {
+        INFO("threads " << threads);
+        const Fans joinable = findJoinableFans(rest.triangles, t, threads);
+        REQUIRE(joinable.hasCornerGroups());
+        const CornerGroups groups = groupCornersByFan(joinable);
+        CHECK(joinable.byFan.corners == groups.corners);
+        CHECK(joinable.byFan.start == groups.start);
+        CHECK(sameFans(joinable, findJoinableFans(rest.triangles, t, 1)));
+
+        // The poses: smooth everywhere; a ridge sharper than 30 degrees along x = 0; a face
+        // collapsed onto one of its edges (degenerate, so its edges are not smooth).
+        const Grid ridge = grid([&](float x, float y) { return wave(x, y) + 2.0f * std::abs(x); });
+        Grid collapsed = rest;
+        collapsed.positions[rest.triangles[4321][2]] = collapsed.positions[rest.triangles[4321][0]];
+        struct Pose {
+            const char* name;
+            const Grid* mesh;
+            double crease;
+            bool reused;
+        };
+        const double pi = std::numbers::pi;
+        for (const Pose& pose : {Pose{"rest, crease 180", &rest, pi, true}, Pose{"rest, crease 30", &rest, pi / 6, true},
+                                 Pose{"ridge, crease 180", &ridge, pi, true}, Pose{"ridge, crease 30", &ridge, pi / 6, false},
+                                 Pose{"collapsed face, crease 180", &collapsed, pi, false}}) {
+            INFO(pose.name);
+            FaceGeometry g = computeFaceGeometry(pose.mesh->positions, pose.mesh->triangles, threads);
+            assignDegenerateNormals(g, pose.mesh->triangles, t, threads);
+            const Fans fresh = findFans(pose.mesh->triangles, t, g, pose.crease, 1);
+            const Fans refit = findFans(pose.mesh->triangles, t, g, pose.crease, threads, &joinable);
+            CHECK(sameFans(fresh, refit));
+            CHECK(refit.hasCornerGroups() == pose.reused);  // the joinable fans come with their groups
+            CHECK(sameFans(fresh, joinable) == pose.reused);
+        }
+    }
+}
+
+TEST_CASE("findFans: fans are numbered in the order of their first corner for any thread count", "[topology]") {
+    // Corners joined across a whole grid (one fan per vertex inside, but the repeated and the
+    // flipped faces' corners apart), by 1, 2, 3 and 8 threads.
+    const Grid g = grid([](float x, float y) { return 0.1f * x * y; });
+    const EdgeTopology t = buildEdgeTopology(g.triangles, g.positions.size());
+    const FaceGeometry geometry = computeFaceGeometry(g.positions, g.triangles);
+    const Fans one = findFans(g.triangles, t, geometry, std::numbers::pi, 1);
+    std::uint32_t next = 0;
+    bool ordered = true;
+    for (std::uint32_t c = 0; c < one.fanOfCorner.size(); ++c)
+        if (one.fanOfCorner[c] == next) ++next;
+        else ordered = ordered && one.fanOfCorner[c] < next;
+    CHECK(ordered);
+    CHECK(next == one.count());
+    CHECK(one.count() > g.positions.size());  // the flipped and repeated faces' corners are fans of their own
+    for (const unsigned threads : {2u, 3u, 8u}) {
+        INFO("threads " << threads);
+        CHECK(sameFans(one, findFans(g.triangles, t, geometry, std::numbers::pi, threads)));
+    }
 }
