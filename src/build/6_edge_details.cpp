@@ -311,7 +311,7 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
     std::optional<glm::dvec3> di = secondDifference(hoods, fi, pi, ni, pj, nj);
     std::optional<glm::dvec3> dj = secondDifference(hoods, fj, pj, nj, pi, ni);
     // An end without a continuation borrows the other end's: exact for a quadratic field.
-    if (!di && !dj) return {};
+    if (!di && !dj) return EdgeDetail{};
     if (!di) di = dj;
     if (!dj) dj = di;
     glm::dvec3 mid = -(*di + *dj) / 4.0;
@@ -362,7 +362,11 @@ Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
     };
     forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            if (geometry.degenerate(c / 3) || copiesFrom(c) != kNone) continue;  // degenerate: flat fans, no detail
+            if (geometry.degenerate(c / 3)) {
+                details[c] = EdgeDetail{};  // flat fans, no detail
+                continue;
+            }
+            if (copiesFrom(c) != kNone) continue;
             details[c] = edgeDetail(hoods, canonicalEdge(c, triangles, fans), fans, normalsFromPositions);
         }
     });

@@ -18,8 +18,10 @@ namespace bsnormal::detail {
 /// Single precision: the records keep 16 and 8 bits of it (computed in double, stored in float to
 /// halve the largest temporary of a build).
 struct EdgeDetail {
-    glm::vec3 mid{0.0f};   ///< quadratic part: -(D_s + D_e) / 4
-    glm::vec3 skew{0.0f};  ///< cubic part: (D_s - D_e) / 12
+    // No member initializers: the array of them is left for its parallel loop to write (and to
+    // touch first); EdgeDetail{} is zero.
+    glm::vec3 mid;   ///< quadratic part: -(D_s + D_e) / 4
+    glm::vec3 skew;  ///< cubic part: (D_s - D_e) / 12
 };
 
 /// One EdgeDetail per half-edge (corner c: the edge from corner c to the next corner of its face).
