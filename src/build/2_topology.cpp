@@ -47,7 +47,7 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 
     // An edge starts where the pair (lo, hi) changes: each chunk numbers its starts from the
     // count of those before it.
-    topology.edgeOfHalfEdge.assign(cornerCount, kNone);
+    parallelFill(threads, topology.edgeOfHalfEdge, cornerCount, kNone);
     const Buffer<std::uint32_t>& sorted = topology.halfEdges;
     auto starts = [&](std::size_t i) {
         return i == 0 || lo(sorted[i]) != lo(sorted[i - 1]) || hi(sorted[i]) != hi(sorted[i - 1]);
@@ -72,7 +72,8 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
 }
 
 Buffer<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigned threads) {
-    Buffer<std::uint32_t> first(topology.edgeOfHalfEdge.size(), kNone);
+    Buffer<std::uint32_t> first;
+    parallelFill(threads, first, topology.edgeOfHalfEdge.size(), kNone);
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             const std::span<const std::uint32_t> halfEdges = topology.halfEdgesOf(e);

@@ -166,11 +166,11 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
 
 }  // namespace
 
-CornerGroups groupCornersByFan(const Fans& fans, unsigned threads) {
-    CornerGroups groups;
-    groups.corners = groupByKey(
+std::shared_ptr<const CornerGroups> groupCornersByFan(const Fans& fans, unsigned threads) {
+    auto groups = std::make_shared<CornerGroups>();
+    groups->corners = groupByKey(
         threads, fans.fanOfCorner.size(), fans.count(), [&](std::uint32_t c) { return fans.fanOfCorner[c]; },
-        groups.start);
+        groups->start);
     return groups;
 }
 

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -24,15 +25,16 @@ struct Fans {
     Buffer<std::uint32_t> vertexOfFan;  ///< per fan
     Buffer<glm::dvec3> normal;          ///< per fan, unit; filled by computeVertexNormals
     /// Optional (groupCornersByFan), valid where hasCornerGroups(): steps 5 and 6 group the
-    /// corners themselves otherwise.
-    CornerGroups byFan;
+    /// corners themselves otherwise. Shared, read-only: a refit's copy of a Topology's fans
+    /// shares their groups.
+    std::shared_ptr<const CornerGroups> byFan;
 
     std::size_t count() const { return vertexOfFan.size(); }
-    bool hasCornerGroups() const { return byFan.start.size() == count() + 1; }
+    bool hasCornerGroups() const { return byFan && byFan->start.size() == count() + 1; }
 };
 
 /// The corners grouped by fan (a stable counting sort of the corners by fan).
-CornerGroups groupCornersByFan(const Fans& fans, unsigned threads = 1);
+std::shared_ptr<const CornerGroups> groupCornersByFan(const Fans& fans, unsigned threads = 1);
 
 /// True when the two half-edges of an edge can join their faces: it has two, of two faces, that
 /// run in opposite directions (consistent winding). Depends on the triangles only.

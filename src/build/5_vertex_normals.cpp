@@ -46,7 +46,7 @@ bool aboveFace(const glm::dvec3& normal, const glm::dvec3& faceNormal) {
 // The rules below only ever split fans, and a fan split in two or more adds fans: with the count
 // unchanged, no fan was split and the corner groups still hold; otherwise they are freed.
 void dropStaleCornerGroups(Fans& fans) {
-    if (!fans.hasCornerGroups()) fans.byFan = {};
+    if (!fans.hasCornerGroups()) fans.byFan.reset();
 }
 
 // A new fan of `vertex` with the given normal; returns its number.
@@ -228,8 +228,8 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     {
         // Kept in the fans: step 6 reads the same groups wherever no fan is split below.
         if (!fans.hasCornerGroups()) fans.byFan = groupCornersByFan(fans, threads);
-        const Buffer<std::uint32_t>& start = fans.byFan.start;
-        const Buffer<std::uint32_t>& byFan = fans.byFan.corners;
+        const Buffer<std::uint32_t>& start = fans.byFan->start;
+        const Buffer<std::uint32_t>& byFan = fans.byFan->corners;
         forEachChunk(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
                 glm::dvec3 sum(0.0);

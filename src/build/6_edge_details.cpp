@@ -79,8 +79,8 @@ public:
         const std::size_t fanCount = fans.count();
         // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
         // Step 5's groups where it split no fan.
-        const CornerGroups regrouped = fans.hasCornerGroups() ? CornerGroups{} : groupCornersByFan(fans, threads);
-        const CornerGroups& groups = fans.hasCornerGroups() ? fans.byFan : regrouped;
+        const std::shared_ptr<const CornerGroups> grouped = fans.hasCornerGroups() ? fans.byFan : groupCornersByFan(fans, threads);
+        const CornerGroups& groups = *grouped;
         const Buffer<std::uint32_t>& cornerStart = groups.start;
         const Buffer<std::uint32_t>& cornersByFan = groups.corners;
 
@@ -93,12 +93,13 @@ public:
             std::uint32_t vertex, fan;
         };
         Buffer<Raw> raw(2 * fans.fanOfCorner.size());
-        Buffer<glm::dvec3> plane(fanCount, glm::dvec3(0.0));
+        Buffer<glm::dvec3> plane(fanCount);  // each fan's own chunk zeroes it first
         start_.resize(fanCount + 1);
         forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
                 const auto first = raw.begin() + 2 * std::ptrdiff_t(cornerStart[fan]);
                 auto fill = first;
+                plane[fan] = glm::dvec3(0.0);
                 for (std::uint32_t i = cornerStart[fan]; i < cornerStart[fan + 1]; ++i) {
                     const std::uint32_t c = cornersByFan[i];
                     plane[fan] += geometry.normal[c / 3];

@@ -20,7 +20,7 @@ std::size_t PreparedTopology::memoryBytes() const {
     return triangles.capacity() * sizeof(glm::uvec3) +
            (edges.edgeOfHalfEdge.capacity() + edges.first.capacity() + edges.halfEdges.capacity() +
             firstHalfEdge.capacity() + joinableFans.fanOfCorner.capacity() + joinableFans.vertexOfFan.capacity() +
-            joinableFans.byFan.corners.capacity() + joinableFans.byFan.start.capacity()) *
+            (joinableFans.byFan ? joinableFans.byFan->corners.capacity() + joinableFans.byFan->start.capacity() : 0)) *
                sizeof(std::uint32_t);
 }
 
@@ -75,7 +75,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     // The fold rule regroups the corners of folded fans by the smooth edges between them.
     computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
                          crease, threads);
-    if (options.method != Method::BSpline) fans.byFan = {};  // only the B-spline's step 6 reads them
+    if (options.method != Method::BSpline) fans.byFan.reset();  // only the B-spline's step 6 reads them
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
     // once, not per face.

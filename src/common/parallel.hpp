@@ -66,6 +66,16 @@ void forEachChunk(unsigned threads, std::size_t count, Body&& body, std::size_t 
         if (e) std::rethrow_exception(e);
 }
 
+/// `buffer` resized to `count` elements, each `value`, filled chunk by chunk: each page is first
+/// touched by the thread that fills it.
+template <class T>
+void parallelFill(unsigned threads, Buffer<T>& buffer, std::size_t count, const T& value) {
+    buffer.resize(count);  // default-initialized (Buffer): nothing written yet
+    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t) {
+        std::fill(buffer.begin() + std::ptrdiff_t(begin), buffer.begin() + std::ptrdiff_t(end), value);
+    });
+}
+
 /// The lowest i in [0, count) with bad(i), or count if there is none: the same answer for any
 /// thread count (validation names the lowest culprit).
 template <class Bad>

@@ -111,9 +111,9 @@ TEST_CASE("findFans: the joinable fans are reused where every joinable edge is s
         INFO("threads " << threads);
         const Fans joinable = findJoinableFans(rest.triangles, t, threads);
         REQUIRE(joinable.hasCornerGroups());
-        const CornerGroups groups = groupCornersByFan(joinable);
-        CHECK(joinable.byFan.corners == groups.corners);
-        CHECK(joinable.byFan.start == groups.start);
+        const auto groups = groupCornersByFan(joinable);
+        CHECK(joinable.byFan->corners == groups->corners);
+        CHECK(joinable.byFan->start == groups->start);
         CHECK(sameFans(joinable, findJoinableFans(rest.triangles, t, 1)));
 
         // The poses: smooth everywhere; a ridge sharper than 30 degrees along x = 0; a face
