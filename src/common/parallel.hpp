@@ -108,17 +108,31 @@ Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, It
         counts.assign(keyCount, 0);
         for (std::size_t i = begin; i < end; ++i) ++counts[key(item(i))];
     });
+    // The counts summed key by key in chunk order, itself over ranges of keys: each range sums its
+    // keys' counts, the ranges' totals are summed in order, and each range turns its counts into
+    // places from its total's start (integer sums: the sequential loop's places).
     if (start) start->resize(keyCount + 1);
-    std::uint32_t running = 0;
-    for (std::size_t k = 0; k < keyCount; ++k) {
-        if (start) (*start)[k] = running;
-        for (std::size_t chunk = 0; chunk < n; ++chunk) {
-            const std::uint32_t c = offset[chunk][k];
-            offset[chunk][k] = running;
-            running += c;
+    const std::size_t ranges = chunkCount(threads, keyCount);
+    Buffer<std::uint32_t> before(ranges + 1, 0);
+    forEachChunk(threads, keyCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+        std::uint32_t total = 0;
+        for (std::size_t k = begin; k < end; ++k)
+            for (std::size_t chunk = 0; chunk < n; ++chunk) total += offset[chunk][k];
+        before[range + 1] = total;
+    });
+    for (std::size_t i = 1; i <= ranges; ++i) before[i] += before[i - 1];
+    forEachChunk(threads, keyCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+        std::uint32_t running = before[range];
+        for (std::size_t k = begin; k < end; ++k) {
+            if (start) (*start)[k] = running;
+            for (std::size_t chunk = 0; chunk < n; ++chunk) {
+                const std::uint32_t c = offset[chunk][k];
+                offset[chunk][k] = running;
+                running += c;
+            }
         }
-    }
-    if (start) (*start)[keyCount] = running;
+    });
+    if (start) (*start)[keyCount] = before[ranges];
     Buffer<std::uint32_t> sorted(count);
     forEachChunk(sortThreads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         Buffer<std::uint32_t>& next = offset[chunk];
