@@ -74,12 +74,14 @@ struct FanStats {
 class FanNeighbourhoods {
 public:
     FanNeighbourhoods(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                      const Fans& fans, const FaceGeometry& geometry, unsigned threads)
+                      const Fans& fans, const FaceGeometry& geometry, unsigned threads,
+                      std::shared_ptr<const CornerGroups> grouped)
         : positions_(positions), fans_(fans) {
         const std::size_t fanCount = fans.count();
         // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
         // Step 5's groups where it split no fan.
-        const std::shared_ptr<const CornerGroups> grouped = fans.hasCornerGroups() ? fans.byFan : groupCornersByFan(fans, threads);
+        if (!grouped || grouped->start.size() != fanCount + 1)
+            grouped = fans.hasCornerGroups() ? fans.byFan : groupCornersByFan(fans, threads);
         const CornerGroups& groups = *grouped;
         const Buffer<std::uint32_t>& cornerStart = groups.start;
         const Buffer<std::uint32_t>& cornersByFan = groups.corners;
@@ -342,8 +344,9 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
 Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions, unsigned threads) {
-    const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads);
+                                           bool normalsFromPositions, unsigned threads,
+                                           std::shared_ptr<const CornerGroups> groups) {
+    const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads, std::move(groups));
     Buffer<EdgeDetail> details(triangles.size() * 3);
     // Both faces of a joined edge must compute bit-identical curves: work in one canonical
     // direction, and copy what the edge's first half-edge computed wherever the two faces store

@@ -5,6 +5,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -29,10 +30,13 @@ struct EdgeDetail {
 /// correct them (the midpoint pull); supplied normals are reproduced as given. `firstHalfEdge`
 /// (firstHalfEdgeOfEdges): a half-edge whose edge's first half-edge has the same two vertex
 /// normals (as stored, in float) gets that one's detail, with the skew's sign for its direction,
-/// instead of computing it again: the faces of every joined edge agree along it.
+/// instead of computing it again: the faces of every joined edge agree along it. `groups`: the
+/// fans' corner groups where the caller has them (fans.byFan, moved in so that they are freed
+/// once read, before the details are computed); otherwise fans.byFan, or grouped here.
 Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions, unsigned threads = 1);
+                                           bool normalsFromPositions, unsigned threads = 1,
+                                           std::shared_ptr<const CornerGroups> groups = nullptr);
 
 }  // namespace bsnormal::detail

@@ -100,7 +100,8 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
         break;
     case Method::BSpline: {
         const Buffer<EdgeDetail> details = computeEdgeDetails(mesh.positions, mesh.triangles, fans, geometry,
-                                                                   firstHalfEdge, mesh.normals.empty(), threads);
+                                                                   firstHalfEdge, mesh.normals.empty(), threads,
+                                                                   std::move(fans.byFan));  // freed once read
         buildBSplineRecords(*storage, fans, geometry, details, threads);
         break;
     }
