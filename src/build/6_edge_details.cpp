@@ -74,13 +74,17 @@ struct FanStats {
 class FanNeighbourhoods {
 public:
     FanNeighbourhoods(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                      const Fans& fans, const FaceGeometry& geometry, unsigned threads)
+                      const Fans& fans, const FaceGeometry& geometry, unsigned threads,
+                      std::shared_ptr<const CornerGroups> grouped)
         : positions_(positions), fans_(fans) {
         const std::size_t fanCount = fans.count();
         // The corners of each fan, increasing: each fan is then prepared on its own, in parallel.
-        Buffer<std::uint32_t> cornerStart;
-        const Buffer<std::uint32_t> cornersByFan = groupByKey(
-            threads, fans.fanOfCorner.size(), fanCount, [&](std::uint32_t c) { return fans.fanOfCorner[c]; }, cornerStart);
+        // Step 5's groups where it split no fan.
+        if (!grouped || grouped->start.size() != fanCount + 1)
+            grouped = fans.hasCornerGroups() ? fans.byFan : groupCornersByFan(fans, threads);
+        const CornerGroups& groups = *grouped;
+        const Buffer<std::uint32_t>& cornerStart = groups.start;
+        const Buffer<std::uint32_t>& cornersByFan = groups.corners;
 
         // Each corner of a fan contributes its face's two other corners; straightness is a
         // question about the surface, so it is measured in the plane of the fan's faces (their
@@ -91,12 +95,13 @@ public:
             std::uint32_t vertex, fan;
         };
         Buffer<Raw> raw(2 * fans.fanOfCorner.size());
-        Buffer<glm::dvec3> plane(fanCount, glm::dvec3(0.0));
+        Buffer<glm::dvec3> plane(fanCount);  // each fan's own chunk zeroes it first
         start_.resize(fanCount + 1);
         forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
                 const auto first = raw.begin() + 2 * std::ptrdiff_t(cornerStart[fan]);
                 auto fill = first;
+                plane[fan] = glm::dvec3(0.0);
                 for (std::uint32_t i = cornerStart[fan]; i < cornerStart[fan + 1]; ++i) {
                     const std::uint32_t c = cornersByFan[i];
                     plane[fan] += geometry.normal[c / 3];
@@ -309,7 +314,7 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
     std::optional<glm::dvec3> di = secondDifference(hoods, fi, pi, ni, pj, nj);
     std::optional<glm::dvec3> dj = secondDifference(hoods, fj, pj, nj, pi, ni);
     // An end without a continuation borrows the other end's: exact for a quadratic field.
-    if (!di && !dj) return {};
+    if (!di && !dj) return EdgeDetail{};
     if (!di) di = dj;
     if (!dj) dj = di;
     glm::dvec3 mid = -(*di + *dj) / 4.0;
@@ -339,8 +344,9 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
 Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
                                            std::span<const glm::uvec3> triangles, const Fans& fans,
                                            const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions, unsigned threads) {
-    const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads);
+                                           bool normalsFromPositions, unsigned threads,
+                                           std::shared_ptr<const CornerGroups> groups) {
+    const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads, std::move(groups));
     Buffer<EdgeDetail> details(triangles.size() * 3);
     // Both faces of a joined edge must compute bit-identical curves: work in one canonical
     // direction, and copy what the edge's first half-edge computed wherever the two faces store
@@ -360,7 +366,11 @@ Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
     };
     forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            if (geometry.degenerate(c / 3) || copiesFrom(c) != kNone) continue;  // degenerate: flat fans, no detail
+            if (geometry.degenerate(c / 3)) {
+                details[c] = EdgeDetail{};  // flat fans, no detail
+                continue;
+            }
+            if (copiesFrom(c) != kNone) continue;
             details[c] = edgeDetail(hoods, canonicalEdge(c, triangles, fans), fans, normalsFromPositions);
         }
     });
