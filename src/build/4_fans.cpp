@@ -132,23 +132,16 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
         });
 
     // Fans are numbered in the order of their smallest corner, their set's root: each chunk
-    // counts its roots, the counts are summed in chunk order, and each chunk numbers its roots
-    // from there. fanOfCorner holds each corner's root until the roots have their numbers.
+    // numbers its roots from the count of those before it. fanOfCorner holds each corner's root
+    // until the roots have their numbers.
     Fans fans;
     fans.fanOfCorner.resize(cornerCount);
-    const std::size_t chunks = chunkCount(threads, cornerCount);
-    Buffer<std::uint32_t> fansBefore(chunks + 1, 0);
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::uint32_t roots = 0;
-        for (auto c = std::uint32_t(begin); c < end; ++c) {
-            const std::uint32_t root = sets.root(c);
-            fans.fanOfCorner[c] = root;
-            roots += root == c;
-        }
-        fansBefore[chunk + 1] = roots;
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = sets.root(c);
     });
-    for (std::size_t i = 1; i <= chunks; ++i) fansBefore[i] += fansBefore[i - 1];
-    fans.vertexOfFan.resize(fansBefore[chunks]);
+    const Buffer<std::uint32_t> fansBefore =
+        keptBeforeChunks(threads, cornerCount, [&](std::size_t c) { return fans.fanOfCorner[c] == c; });
+    fans.vertexOfFan.resize(fansBefore.back());
     Buffer<std::uint32_t>& fanOfRoot = sets.parents();  // the links are no longer needed
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t fan = fansBefore[chunk];
