@@ -90,7 +90,7 @@ VertexKey vertexKey(std::span<const glm::vec3> positions, std::span<const glm::v
 }  // namespace
 
 Buffer<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                  std::span<const glm::vec3> normals) {
+                             std::span<const glm::vec3> normals) {
     const auto vertexCount = static_cast<std::uint32_t>(positions.size());
     // Per vertex, the lowest-numbered vertex with its key (its "place"); shared: whether another
     // vertex has it too. Most meshes have no coincident vertices, and then nothing more is done.

@@ -43,6 +43,6 @@ Buffer<std::uint32_t> firstHalfEdgeOfEdges(const EdgeTopology& topology, unsigne
 /// only coincident, sharing no edge (the corners of an eye), stay apart. Empty when nothing is
 /// joined. A sort of the vertices and of the half-edges at coincident vertices: O(n log n).
 Buffer<glm::uvec3> joinSeams(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                  std::span<const glm::vec3> normals);
+                             std::span<const glm::vec3> normals);
 
 }  // namespace bsnormal::detail

@@ -342,10 +342,10 @@ EdgeDetail edgeDetail(const FanNeighbourhoods& hoods, const CanonicalEdge& edge,
 }  // namespace
 
 Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
-                                           std::span<const glm::uvec3> triangles, const Fans& fans,
-                                           const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions, unsigned threads,
-                                           std::shared_ptr<const CornerGroups> groups) {
+                                      std::span<const glm::uvec3> triangles, const Fans& fans,
+                                      const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
+                                      bool normalsFromPositions, unsigned threads,
+                                      std::shared_ptr<const CornerGroups> groups) {
     const FanNeighbourhoods hoods(positions, triangles, fans, geometry, threads, std::move(groups));
     Buffer<EdgeDetail> details(triangles.size() * 3);
     // Both faces of a joined edge must compute bit-identical curves: work in one canonical

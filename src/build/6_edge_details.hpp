@@ -34,9 +34,9 @@ struct EdgeDetail {
 /// fans' corner groups where the caller has them (fans.byFan, moved in so that they are freed
 /// once read, before the details are computed); otherwise fans.byFan, or grouped here.
 Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
-                                           std::span<const glm::uvec3> triangles, const Fans& fans,
-                                           const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
-                                           bool normalsFromPositions, unsigned threads = 1,
-                                           std::shared_ptr<const CornerGroups> groups = nullptr);
+                                      std::span<const glm::uvec3> triangles, const Fans& fans,
+                                      const FaceGeometry& geometry, std::span<const std::uint32_t> firstHalfEdge,
+                                      bool normalsFromPositions, unsigned threads = 1,
+                                      std::shared_ptr<const CornerGroups> groups = nullptr);
 
 }  // namespace bsnormal::detail

@@ -5,14 +5,14 @@
 // cuts fall, so a field is bit-identical for any thread count (docs/method.md, "The parallel
 // build and refits").
 
+#include "common/buffer.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <span>
 #include <thread>
-#include "common/buffer.hpp"
-
 #include <vector>
 
 namespace bsnormal::detail {
@@ -113,7 +113,7 @@ Buffer<std::uint32_t> keptBeforeChunks(unsigned threads, std::size_t count, Kept
 /// first position of each key (keyCount + 1 entries).
 template <class Item, class Key>
 Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, Item item, std::size_t keyCount,
-                                              Key key, Buffer<std::uint32_t>* start = nullptr) {
+                                         Key key, Buffer<std::uint32_t>* start = nullptr) {
     // Each chunk holds a count per key: a few chunks only, so that this stays O(V) in memory.
     const unsigned sortThreads = std::min(threads, 8u);
     const std::size_t n = chunkCount(sortThreads, count);
@@ -162,8 +162,7 @@ Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::size_t count, It
 /// stableCountingSort of a list of items.
 template <class Key>
 Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::uint32_t> items,
-                                              std::size_t keyCount, Key key,
-                                              Buffer<std::uint32_t>* start = nullptr) {
+                                         std::size_t keyCount, Key key, Buffer<std::uint32_t>* start = nullptr) {
     return stableCountingSort(threads, items.size(), [items](std::size_t i) { return items[i]; }, keyCount, key, start);
 }
 
@@ -171,7 +170,7 @@ Buffer<std::uint32_t> stableCountingSort(unsigned threads, std::span<const std::
 /// group k is sorted[start[k]] .. sorted[start[k + 1] - 1].
 template <class Key>
 Buffer<std::uint32_t> groupByKey(unsigned threads, std::size_t count, std::size_t keyCount, Key key,
-                                      Buffer<std::uint32_t>& start) {
+                                 Buffer<std::uint32_t>& start) {
     return stableCountingSort(threads, count, [](std::size_t i) { return static_cast<std::uint32_t>(i); }, keyCount, key,
                               &start);
 }
