@@ -146,6 +146,22 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         }
     });
 
+    // PN's derivative along each half-edge at its start, d = 2 (m - n), m the mid-edge normal:
+    // side 0 toward the corner's next, side 1 toward its previous (the fit, the residual and the
+    // edge controls all read it; computed once, in parallel).
+    auto neighbour = [](std::size_t c, int side) {
+        return side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
+    };
+    Buffer<glm::dvec3> pnStep(2 * cornerCount);
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c)
+            for (int side = 0; side < 2; ++side) {
+                const std::size_t j = neighbour(c, side);
+                pnStep[2 * c + std::size_t(side)] =
+                    2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+            }
+    });
+
     // The symmetric Jacobian fit (docs/method.md, "The cubic method"): per group, the symmetric
     // map S of its tangent plane that best takes each edge e from the vertex to PN's derivative
     // d = 2 (m - n) along it, weights 1 / (2 |e|^2) (each face gives both its edges at the corner).
@@ -164,11 +180,10 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         Buffer<double> total(groups, 0.0);
         for (std::size_t c = 0; c < cornerCount; ++c)
             for (int side = 0; side < 2; ++side) {
-                const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
-                const glm::dvec3 e = position(j) - position(c);
+                const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                 const double ee = glm::dot(e, e);
                 if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
-                const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
                 const double weight = 0.5 / ee;
                 const std::uint32_t g = groupOf(c);
                 total[g] += weight * ee;
@@ -199,11 +214,10 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t c = begin; c < end; ++c)
                 for (int side = 0; side < 2; ++side) {
-                    const std::size_t j = side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
-                    const glm::dvec3 e = position(j) - position(c);
+                    const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                     const double ee = glm::dot(e, e);
                     if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
-                    const glm::dvec3 d = 2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                    const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
                     const double l = glm::length(d);
                     if (!(l > kCubicSmallestStep)) continue;
                     const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
@@ -232,11 +246,11 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     struct Step {
         glm::dvec3 pn, tangent;  // PN's step d and the fit's S e in n's tangent plane, both bounded
     };
-    auto step = [&](std::size_t from, std::size_t to) {
-        const glm::dvec3 e = position(to) - position(from);
+    auto step = [&](std::size_t from, int side) {
+        const glm::dvec3 e = position(neighbour(from, side)) - position(from);
         const glm::dvec3& n = normal[from];
         const glm::dvec3 je = jacobian[groupOf(from)] * e;
-        return Step{limited(2.0 * (pnMidEdgeNormal(position(from), n, position(to), normal[to]) - n), kCubicLargestStep),
+        return Step{limited(pnStep[2 * from + std::size_t(side)], kCubicLargestStep),
                     limited(je - glm::dot(je, n) * n, kCubicLargestStep)};
     };
     // Two passes: the half-edges that compute, then those that copy the lower half-edge's.
@@ -244,7 +258,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         for (std::size_t c = begin; c < end; ++c) {
             if (const std::uint32_t other = joined[c]; other != kNone && other < c) continue;
             const std::size_t next = nextCorner(std::uint32_t(c));
-            const Step a = step(c, next), b = step(next, c);
+            const Step a = step(c, 0), b = step(next, 1);  // next's previous is c
             // The shift that makes the sum of the two steps PN's (the edge's midpoint PN's), gated.
             const glm::dvec3 shift = cubicGate(edgeResidual(c, next), kCubicMidpointGate) *
                                      ((a.pn - a.tangent) + (b.pn - b.tangent)) / 12.0;
