@@ -10,7 +10,8 @@
 #   5. the robustness checks (scripts/check-robustness.sh: sanitizers, ThreadSanitizer, fuzzers).
 #
 # Usage: scripts/check.sh [--quick] [build-dir]
-#   --quick   day-to-day: stage 1's build and tests only, in this tree (default build/quick).
+#   --quick   day-to-day: stage 1's build and tests only, in this tree (default build/quick), and a
+#             syntax-only compile of the fuzz targets (they build only in stage 5).
 #   build-dir default: build/check inside the copy (the copy: ${TMPDIR:-/tmp}/bsnormal-check-*/bsnormal).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -52,6 +53,13 @@ if ((quick)); then
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" >/dev/null
     cmake --build "$build" -j "$jobs"
     check_test_count "$build"
+    # The fuzz targets build only in stage 5 (clang, sanitizers): compiling them here, syntax
+    # only, catches an internal change that breaks them.
+    cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+    for target in "$root"/fuzz/*.cpp; do
+        "$cxx" -std=c++20 -fsyntax-only -DBSNORMAL_STATIC_DEFINE -I"$root/include" -I"$build/include" \
+            -I"$root/src" -I"$root/tools/suite" "$target"
+    done
     ctest --test-dir "$build" --output-on-failure -j "$jobs" --no-tests=error
     echo "== quick check passed in ${SECONDS} s"
     exit 0
