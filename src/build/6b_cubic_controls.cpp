@@ -130,12 +130,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     auto groupOf = [&](std::size_t corner) { return groupOfFan[fans.fanOfCorner[corner]]; };
 
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
-    // normal at both of its ends (the edges the field is continuous across).
+    // normal at both of its ends (the edges the field is continuous across). Degenerate faces
+    // do not count: one on an edge would otherwise cut the join of the two faces that shade.
     Buffer<std::uint32_t> joined(cornerCount, kNone);
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
-            const auto h = topology.halfEdgesOf(e);
-            if (h.size() != 2) continue;
+            std::uint32_t h[2], count = 0;
+            for (const std::uint32_t half : topology.halfEdgesOf(e))
+                if (!geometry.degenerate(half / 3) && count++ < 2) h[count - 1] = half;
+            if (count != 2) continue;
             const std::uint32_t a = h[0], b = h[1];
             if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
                 vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
@@ -180,6 +183,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         Buffer<double> total(groups, 0.0);
         for (std::size_t c = 0; c < cornerCount; ++c)
             for (int side = 0; side < 2; ++side) {
+                if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
                 const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                 const double ee = glm::dot(e, e);
                 if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
@@ -214,6 +218,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t c = begin; c < end; ++c)
                 for (int side = 0; side < 2; ++side) {
+                    if (geometry.degenerate(c / 3)) continue;  // as in the fit
                     const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                     const double ee = glm::dot(e, e);
                     if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;

@@ -61,15 +61,20 @@ TEST_CASE("Hard cases: zero-area triangles are valid and evaluate finite", "[har
     mesh.triangles.push_back({5, 6, 5});                                        // repeated index
     CHECK(allFiniteUnit(mesh.view()));
 
-    // A degenerate face does not disturb its neighbours: they shade as without it.
+    // A degenerate face does not disturb its neighbours, whatever the method: they shade as
+    // without it (its edges have no direction to fit, its corners no angle to weight).
     const Mesh clean = curvedSheet(4);
-    const auto withDegenerate = NormalField::build(mesh.view());
-    const auto without = NormalField::build(clean.view());
-    double worst = 0.0;
-    for (std::uint32_t f = 0; f < clean.triangles.size(); ++f)
-        for (const glm::vec2 at : test::closedTriangleGrid(4))
-            worst = std::max(worst, degreesBetween(withDegenerate.evaluateNormal(f, at), without.evaluateNormal(f, at)));
-    CHECK(worst <= 1e-4);
+    for (Method method : test::kMethods) {
+        CAPTURE(toString(method));
+        const Options options{.method = method};
+        const auto withDegenerate = NormalField::build(mesh.view(), options);
+        const auto without = NormalField::build(clean.view(), options);
+        double worst = 0.0;
+        for (std::uint32_t f = 0; f < clean.triangles.size(); ++f)
+            for (const glm::vec2 at : test::closedTriangleGrid(4))
+                worst = std::max(worst, degreesBetween(withDegenerate.evaluateNormal(f, at), without.evaluateNormal(f, at)));
+        CHECK(worst <= 1e-4);
+    }
 }
 
 TEST_CASE("Hard cases: slivers keep their own geometric normal, far from the origin and tilted", "[hard cases]") {
