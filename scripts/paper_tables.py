@@ -49,8 +49,9 @@ MODELS = [
     ("Dolphin", "dolphins", ["--mesh", "dolphins.obj", "--up", "y"], 1692, 2.1896, 1.000),
     ("Skull (skull_low_resolution)", "skull", ["--mesh", "skull_low_resolution.obj", "--up", "y"], 7120, 2.9137, 1.000),
 ]
-METHODS = ["flat", "phong", "bspline", "pn", "subdiv:2"]
-TITLES = {"flat": "Flat", "phong": "Phong", "bspline": "B-spline", "pn": "PN", "subdiv:2": "Subdiv x2 + Phong"}
+METHODS = ["flat", "phong", "bspline", "pn", "cubic", "subdiv:2"]
+TITLES = {"flat": "Flat", "phong": "Phong", "bspline": "B-spline", "pn": "PN", "cubic": "Cubic",
+          "subdiv:2": "Subdiv x2 + Phong"}
 TIME_TARGET, MEMORY_TARGET = 1.10, 1.05  # B-spline relative to Flat (the project's issue 4)
 LAST_LINE = re.compile(r"^render_s=([0-9.]+) peak_mb=([0-9.]+)$")
 TRIANGLES = re.compile(r"triangles=([0-9]+)")

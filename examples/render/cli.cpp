@@ -166,11 +166,12 @@ What to render (one of; default: the built-in scene, the paper's Ball, Monkey an
   --print-default-scene print the built-in scene as a scene file and exit
 
 How to shade (objects that name their own method in a scene file keep it):
-  --method M            flat | phong | bspline | pn | subdiv:K   (default: bspline)
+  --method M            flat | phong | bspline | pn | cubic | subdiv:K   (default: bspline)
                           flat      the face normal: faceted
                           phong     interpolated vertex normals: continuous, not smooth
                           bspline   Phong plus bsnormal's cubic B-spline edge detail: smooth
                           pn        quadratic normals of PN triangles (Vlachos et al. 2001)
+                          cubic     bsnormal's cubic field with fitted vertex Jacobians: smooth
                           subdiv:K  K rounds of Loop subdivision (OpenMesh), then phong
                                     (K in 1..5; each round has 4x the triangles)
   --compare M1,M2,...   render each method and write one labelled side-by-side picture
