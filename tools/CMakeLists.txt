@@ -39,6 +39,11 @@ if(BSNORMAL_WITH_TOOLS)
     target_include_directories(bsn-seams PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(bsn-seams PRIVATE bsnormal_suite bsnormal_objects)
 
+    # Makes coarse assets from dense meshes by data/realasset/README.md's recipe (OpenMesh's
+    # decimater; data/holdout/README.md has its command lines).
+    add_executable(bsn-decimate decimate/main.cpp)
+    target_link_libraries(bsn-decimate PRIVATE bsnormal_suite bsnormal::bsnormal OpenMeshTools OpenMeshCore)
+
     # The prototypes on the real assets (docs/prototypes.md, scripts/report-prototypes.sh).
     add_executable(bsn-prototypes prototypes/main.cpp)
     target_link_libraries(bsn-prototypes PRIVATE bsnormal_prototypes bsnormal_suite bsnormal::bsnormal)
