@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The real-asset part of the report alone: builds bsn-realasset (Release), measures every coarse
-# mesh of data/realasset/ against its dense original (docs/evaluation.md, section 4), writes
+# mesh of data/realasset/ and data/holdout/ against its dense original (docs/evaluation.md, section 4), writes
 # docs/generated/results/realasset.csv and realasset-run.txt (how it was made), then rewrites
 # docs/generated/results.md from those and the analytic suite's figures already in
 # docs/generated/results/ (suite.csv, benchmarks.json, machine.txt: scripts/report.sh remakes those).
@@ -22,7 +22,7 @@ seconds=$(($(date +%s) - start))
     echo "date:       $(date -u '+%Y-%m-%d %H:%M UTC')"
     echo "commit:     $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD -- src include tools 2>/dev/null || echo ' (with uncommitted changes)')"
     echo "cpu:        $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
-    echo "run time:   ${seconds} s for 15 meshes"
+    echo "run time:   ${seconds} s for $(tail -n +2 "$out/realasset.csv" | cut -d, -f2 | sort -u | wc -l) meshes (real assets and held-out)"
 } > "$out/realasset-run.txt"
 /usr/bin/python3 "$root/scripts/report.py" "$out/suite.csv" "$out/benchmarks.json" "$out/machine.txt" "$root/docs/generated" \
     "$out/realasset.csv"

@@ -7,7 +7,8 @@ Usage: /usr/bin/python3 scripts/report.py SUITE.csv BENCHMARKS.json MACHINE.txt 
 (Debian's Python, which has matplotlib; OUT_DIR is docs/generated: the page goes to OUT_DIR/results.md,
 the plot to OUT_DIR/results/, where the page's links expect the raw figures too.) REALASSET.csv, from
 bsn-realasset, adds the real-asset section; the file REALASSET-run.txt beside it (realasset-run.txt for
-realasset.csv), written by the script that ran it, says how it was made.
+realasset.csv), written by the script that ran it, says how it was made. Its rows whose `set` is
+`holdout` (data/holdout/) get a section of their own, after the real assets'.
 """
 
 import csv
@@ -478,6 +479,7 @@ def load_real(path):
                 r[k] = float(r[k]) if r.get(k) not in (None, "") else float("nan")
             for k in ("faces", "hits", "clean", "far_side", "near_crease"):
                 r[k] = int(r[k])
+            r["set"] = r.get("set") or "realasset"
             rows.append(r)
     return rows
 
@@ -659,9 +661,13 @@ def real_section(rows, run_text):
             cells += [f"{v:.2f}" for v in (x[0], x[1], x[2], x[3])] if x else ["-"] * 4
         faces = next(r["faces"] for r in rows if r["mesh"] == mesh)
         lines.append(f"| {mesh} | {faces} | " + " | ".join(cells) + " |")
-    lines += [
+    return lines + mesh_tables(rows, meshes)
+
+
+def mesh_tables(rows, meshes, title="Per mesh"):
+    lines = [
         "",
-        "### Per mesh",
+        f"### {title}",
         "",
         "mean, p95, p99, max: error over the clean hits (degrees); kink as in the analytic suite (the mesh's smooth",
         "edges at the crease angle; `truth` in the heading is the dense truth's own kink on the same edges); C0: the",
@@ -696,6 +702,59 @@ def real_section(rows, run_text):
     return lines + [""]
 
 
+def holdout_ratios(rows, mesh, regime):
+    """PN / Phong (mean, kink); BSpline and Cubic / PN (mean, p99) and / Phong (kink); Cubic / BSpline (mean)."""
+    p, n, b, c = (real_pick(rows, mesh, regime, m) for m in ("phong", "pn", "bspline", "cubic"))
+    if not (p and n and b and c):
+        return None
+    return (n["mean_deg"] / p["mean_deg"], n["kink"] / p["kink"],
+            b["mean_deg"] / n["mean_deg"], b["p99_deg"] / n["p99_deg"], b["kink"] / p["kink"],
+            c["mean_deg"] / n["mean_deg"], c["p99_deg"] / n["p99_deg"], c["kink"] / p["kink"],
+            c["mean_deg"] / b["mean_deg"])
+
+
+HOLDOUT_COLUMNS = ["PN / Phong mean", "PN / Phong kink", "BSpline / PN mean", "BSpline / PN p99",
+                   "BSpline / Phong kink", "Cubic / PN mean", "Cubic / PN p99", "Cubic / Phong kink",
+                   "Cubic / BSpline mean"]
+
+
+def holdout_section(rows):
+    meshes = list(dict.fromkeys(r["mesh"] for r in rows))
+    lines = [
+        "## Held-out meshes: not used to tune any method",
+        "",
+        f"The coarse meshes of [data/holdout](../../data/holdout/README.md) ({len(meshes)} meshes): made by the",
+        "real assets' recipe (`bsn-decimate`) from the skull and from armadillo at sizes no method was tuned on,",
+        "and `bunny_lowres` (another pipeline's decimation of the bunny). No constant of any method (the Cubic",
+        "gates of docs/method.md, section 10, included) was chosen looking at them. Measured by the same run and",
+        "the same truth, hits and set-up as the real assets above (same CSV, its `set` column `holdout`).",
+        "",
+        "### Ratios, ranged over the held-out meshes",
+        "",
+        "| vertex normals | " + " | ".join(HOLDOUT_COLUMNS) + " |",
+        "|---|" + "---|" * len(HOLDOUT_COLUMNS),
+    ]
+    for regime, label in (("angle", "computed (angle)"), ("baked", "baked")):
+        ratios = [x for x in (holdout_ratios(rows, m, regime) for m in meshes) if x]
+        if ratios:
+            lines.append(f"| {label} | " + " | ".join(span([x[i] for x in ratios]) for i in range(len(HOLDOUT_COLUMNS))) + " |")
+    lines += cubic_targets(rows, meshes)
+    lines += [
+        "",
+        "### Ratios per held-out mesh",
+        "",
+        "| mesh | faces | vertex normals | " + " | ".join(HOLDOUT_COLUMNS) + " |",
+        "|---|---|---|" + "---|" * len(HOLDOUT_COLUMNS),
+    ]
+    for mesh in meshes:
+        faces = next(r["faces"] for r in rows if r["mesh"] == mesh)
+        for regime, label in (("angle", "computed (angle)"), ("baked", "baked")):
+            x = holdout_ratios(rows, mesh, regime)
+            if x:
+                lines.append(f"| {mesh} | {faces} | {label} | " + " | ".join(f"{v:.2f}" for v in x) + " |")
+    return lines + mesh_tables(rows, meshes, "Per held-out mesh")
+
+
 def main():
     if len(sys.argv) not in (5, 6):
         sys.exit(__doc__)
@@ -704,8 +763,12 @@ def main():
     if len(sys.argv) == 6:
         real_csv = Path(sys.argv[5])
         run_txt = real_csv.with_name(real_csv.stem + "-run.txt")
-        real_rows = load_real(real_csv)
+        all_rows = load_real(real_csv)
+        real_rows = [r for r in all_rows if r["set"] != "holdout"]
+        held_out = [r for r in all_rows if r["set"] == "holdout"]
         real = real_section(real_rows, run_txt.read_text().strip() if run_txt.exists() else "(not recorded)")
+        if held_out:
+            real += holdout_section(held_out)
     rows = load_suite(suite_csv)
     medians = load_benchmarks(bench_json)
     machine = machine_txt.read_text().strip()

@@ -1,8 +1,9 @@
-// bsn-realasset: the methods on the coarse real assets of data/realasset/, measured against their
-// dense originals in data/meshes/ (truth: data/realasset/README.md and docs/evaluation.md,
+// bsn-realasset: the methods on the coarse real assets of data/realasset/ and the held-out ones of
+// data/holdout/, measured against their dense originals in data/meshes/ (truth: data/realasset/README.md and docs/evaluation.md,
 // section 4). For every coarse mesh, every vertex-normal regime (computed with uniform, area or
 // angle weighting; baked: the *_baked.obj file's own normals) and every method, writes one CSV
-// row; scripts/report.py turns them into the real-asset section of docs/generated/results.md.
+// row (its `set` column: realasset or holdout); scripts/report.py turns them into the real-asset
+// sections of docs/generated/results.md.
 //
 //   bsn-realasset [--data DIR] [--hits N] [--seed S] [--rounds R] [--only NAME] [--out FILE.csv]
 
@@ -53,8 +54,8 @@ int main(int argc, char** argv) {
             std::printf("usage: bsn-realasset [--data DIR (default: data)] [--hits N (default 200000)] [--seed S (default 1)]\n"
                         "                     [--rounds R (timing rounds, default 3; 0: no timing)] [--only NAME (one family,\n"
                         "                     e.g. spot, or one mesh, e.g. spot_500)] [--out FILE.csv (default realasset.csv)]\n"
-                        "Reads DIR/meshes/NAME.obj and DIR/realasset/NAME_F[_baked].obj; writes one CSV row per coarse mesh x\n"
-                        "regime x method.\n");
+                        "Reads DIR/meshes/SOURCE.obj and DIR/realasset/NAME_F[_baked].obj (held out: DIR/holdout/); writes one\n"
+                        "CSV row per coarse mesh x regime x method.\n");
             return arg == "--help" ? 0 : 2;
         }
     }
@@ -64,16 +65,18 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::fprintf(out, "family,mesh,faces,crease_deg,regime,method,hits,clean,far_side,near_crease,mean_deg,p95_deg,p99_deg,"
-                      "max_deg,kink,truth_kink,c0_joined_deg,unjoined_share,worst_faces,ns_per_hit,frame_residual,bytes_per_face\n");
+                      "max_deg,kink,truth_kink,c0_joined_deg,unjoined_share,worst_faces,ns_per_hit,frame_residual,bytes_per_face,set\n");
     try {
-        for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
+        std::vector<suite::RealAssetFamily> families = suite::realAssetFamilies();
+        for (suite::RealAssetFamily& family : suite::heldOutFamilies()) families.push_back(std::move(family));
+        for (const suite::RealAssetFamily& family : families) {
             if (!family.selected(only)) continue;
             const auto t0 = std::chrono::steady_clock::now();
-            const suite::DenseReference dense(data / "meshes" / (family.name + ".obj"), family.creaseDegrees);
+            const suite::DenseReference dense(data / "meshes" / (family.sourceName() + ".obj"), family.creaseDegrees);
             for (int size : family.sizes) {
                 if (!family.selected(only, size)) continue;
                 const std::string mesh = family.meshName(size);
-                const suite::CoarseAsset asset = suite::loadCoarseAsset(data / "realasset", family.name, size);
+                const suite::CoarseAsset asset = suite::loadCoarseAsset(data / family.folder, family.name, size);
                 const double residual = suite::frameResidual(asset.computed, dense);
                 const suite::RealSample sample = suite::sampleRealAsset(asset.computed, dense, hitCount, seed);
                 const double truthKink[2] = {suite::realTruthKink(asset.computed, dense, family.creaseDegrees),
@@ -92,13 +95,13 @@ int main(int argc, char** argv) {
                             std::snprintf(cell, sizeof cell, "%s%u:%.3g", worst.empty() ? "" : ";", face, error);
                             worst += cell;
                         }
-                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%zu,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%.4g,%.3g,%.4g\n",
+                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%zu,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%.4g,%.3g,%.4g,%s\n",
                                      family.name.c_str(), mesh.c_str(), m.triangles.size(), double(family.creaseDegrees),
                                      method == Method::Flat ? "any" : regime.name, suite::lowerName(method).c_str(),
                                      sample.hits.size(), sample.clean, sample.farSide, sample.nearCrease, r.mean, r.p95,
                                      r.p99, r.max, r.kink, truthKink[regime.baked ? 1 : 0], r.c0Joined, r.unjoinedShare,
                                      worst.c_str(), r.nsPerHit, residual,
-                                     double(field.memoryBytes()) / double(m.triangles.size()));
+                                     double(field.memoryBytes()) / double(m.triangles.size()), family.folder.c_str());
                         std::fflush(out);
                     }
                 std::fprintf(stderr, "bsn-realasset: %s: %zu hits (%zu far side, %zu near a crease), frame residual %.2g, %.1f s\n",

@@ -216,6 +216,12 @@ std::vector<RealAssetFamily> realAssetFamilies() {
             {"teapot", {499, 1000, 2000}, 180.0f}};
 }
 
+std::vector<RealAssetFamily> heldOutFamilies() {
+    return {{"skull", {500, 1000, 2000}, 180.0f, "skull_low_resolution", "holdout"},
+            {"armadillo", {250, 4000}, 180.0f, {}, "holdout"},
+            {"bunny_lowres", {3000}, 180.0f, "bunny", "holdout"}};
+}
+
 CoarseAsset loadCoarseAsset(const std::filesystem::path& realAssetDir, const std::string& name, int size) {
     const std::string stem = name + "_" + std::to_string(size);
     CoarseAsset a;

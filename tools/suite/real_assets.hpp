@@ -112,11 +112,16 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
 /// The truth's own kink on `mesh`'s smooth edges at the crease angle.
 double realTruthKink(const Mesh& mesh, const DenseReference& dense, float creaseDegrees);
 
-/// The coarse assets of data/realasset/README.md: source name, sizes (triangles), crease angle.
+/// The coarse assets of data/realasset/README.md (and the held-out ones of data/holdout/README.md):
+/// name, sizes (triangles), crease angle, and where the files are.
 struct RealAssetFamily {
     std::string name;  ///< "armadillo": data/meshes/armadillo.obj, data/realasset/armadillo_F[_baked].obj
     std::vector<int> sizes;
     float creaseDegrees;
+    std::string source = {};         ///< the dense mesh, data/meshes/SOURCE.obj; empty: `name`
+    std::string folder = "realasset";  ///< the coarse files' folder under data/
+
+    std::string sourceName() const { return source.empty() ? name : source; }
 
     /// The coarse mesh's name, "armadillo_500": its files are NAME.obj and NAME_baked.obj.
     std::string meshName(int size) const { return name + "_" + std::to_string(size); }
@@ -132,6 +137,9 @@ struct RealAssetFamily {
     }
 };
 std::vector<RealAssetFamily> realAssetFamilies();
+/// The held-out coarse meshes of data/holdout/README.md: made like the real assets (or, bunny_lowres,
+/// by another pipeline) from meshes that no method's constants were tuned on.
+std::vector<RealAssetFamily> heldOutFamilies();
 
 /// A coarse asset: positions only, and the baked file (same faces, same corner positions, its own
 /// vertex numbering and normals). Throws std::runtime_error when the two files disagree.

@@ -182,3 +182,57 @@ TEST_CASE("Real assets: a small run gives finite figures", "[realasset]") {
     CHECK(std::isfinite(truthKink));
     CHECK(truthKink > 0.0);
 }
+
+TEST_CASE("Held-out assets: decimated ones keep dense vertices, bunny_lowres lies near the dense bunny, baked normals are the dense ones",
+          "[realasset]") {
+    for (const suite::RealAssetFamily& family : suite::heldOutFamilies()) {
+        const suite::DenseReference dense(kData / "meshes" / (family.sourceName() + ".obj"), family.creaseDegrees);
+        std::vector<std::vector<glm::dvec3>> around(dense.mesh().positions.size());
+        for (std::uint32_t f = 0; f < dense.mesh().triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) around[dense.mesh().triangles[f][k]].push_back(dense.cornerNormal(f, k));
+        const bool decimated = family.name != "bunny_lowres";  // made by another pipeline (data/holdout/README.md)
+        const int genus = family.name == "skull" ? 2 : 0;
+        for (int size : family.sizes) {
+            INFO(family.meshName(size));
+            const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / family.folder, family.name, size);
+            CHECK(asset.computed.triangles.size() == std::size_t(size));
+            // Closed and edge-manifold: every edge twice, once each way; Euler's formula gives the genus.
+            std::size_t open = 0;
+            for (const suite::EdgeSides& e : suite::sharedEdges(asset.computed)) open += !e.consistent();
+            CHECK(open == 0);
+            CHECK(3 * asset.computed.triangles.size() == 2 * suite::sharedEdges(asset.computed).size());
+            CHECK(long(asset.computed.positions.size()) == long(size) / 2 + 2 - 2 * genus);
+            if (decimated) {
+                CHECK(suite::frameResidual(asset.computed, dense) < 1e-6);
+            } else {
+                CHECK(suite::frameResidual(asset.computed, dense) > 1e-3);  // not dense vertices
+                double farthest = 0.0;
+                for (const glm::vec3& p : asset.computed.positions)
+                    farthest = std::max(farthest, dense.truth(glm::dvec3(p)).distance);
+                CHECK(farthest < 0.01);  // of the unit diagonal: the frames agree
+            }
+            // Baked: the dense vertex normal where that is one normal (decimated), the truth at the
+            // vertex (bunny_lowres).
+            double worst = 0.0;
+            std::size_t checked = 0;
+            for (std::size_t v = 0; v < asset.baked.positions.size(); ++v) {
+                const glm::dvec3 p(asset.baked.positions[v]);
+                glm::dvec3 expected = dense.truth(p).normal;
+                if (decimated) {
+                    std::uint32_t dv = 0;
+                    dense.vertexDistance(p, &dv);
+                    bool one = true;
+                    for (const glm::dvec3& n : around[dv]) one = one && degreesBetween(n, around[dv][0]) < 1e-9;
+                    if (!one) continue;  // the library's fold rule gave a corner its face's normal
+                    expected = around[dv][0];
+                }
+                worst = std::max(worst, degreesBetween(glm::dvec3(asset.baked.normals[v]), expected));
+                ++checked;
+            }
+            CHECK(checked > asset.baked.positions.size() * 9 / 10);
+            CHECK(worst < 0.05);
+        }
+    }
+    // Held out means apart: none of them is among the real assets' files.
+    CHECK_THROWS(suite::loadCoarseAsset(kData / "realasset", "skull", 500));
+}
