@@ -360,11 +360,13 @@ int main(int argc, char** argv) {
             break;
         }
     }
+    // --faces 0 bakes the truth at each vertex, which has one normal: no features to split at.
     if (in.empty() || out.empty() || faces < 0 || !(featureDegrees > 0.0f && featureDegrees <= 180.0f) ||
-        (faces == 0) != !reference.empty()) {
+        (faces == 0) != !reference.empty() || (faces == 0 && featureDegrees < 180.0f)) {
         std::printf("usage: bsn-decimate --in DENSE.obj --faces N --out COARSE.obj [--baked COARSE_baked.obj]\n"
                     "                    [--feature-angle DEG (dense edges sharper are features; default 180: none)]\n"
                     "       bsn-decimate --in COARSE.obj --faces 0 --reference DENSE.obj --out COARSE.obj [--baked ...]\n"
+                    "                    (no --feature-angle)\n"
                     "The recipe of data/realasset/README.md, \"How they were made\"; with --faces 0 the input is kept\n"
                     "(in its own unit-diagonal frame) and baked from the reference's closest points.\n");
         return 2;
@@ -417,7 +419,7 @@ int main(int argc, char** argv) {
         writeObj(out, coarse, header);
         check(out, coarse, minDegrees);
         if (!bakedPath.empty()) {
-            writeObj(bakedPath, baked, header + ", baked");
+            writeObj(bakedPath, baked, header + " (the baked file)");
             check(bakedPath, baked, minDegrees);
         }
     } catch (const std::exception& e) {
