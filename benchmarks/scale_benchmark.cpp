@@ -265,15 +265,16 @@ void BM_EvaluateThreads(benchmark::State& state, Method method) {
     state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(hits->size()));
 }
 
-// What scripts/report-scale.sh measures: the default method (BSpline) and Phong (its reference)
-// at every size on both layouts; the other methods to 1M faces on the grid; the real meshes.
+// What scripts/report-scale.sh measures: the default method (Options{}.method, whose targets
+// issue 13 sets), Phong (its reference) and BSpline at every size on both layouts; the other
+// methods to 1M faces on the grid; the real meshes.
 void registerAll(bool with16m) {
     std::vector<std::int64_t> sizes = {1000, 4000, 16000, 64000, 256000, 1000000, 4000000};
     if (with16m) sizes.push_back(16000000);
     const std::vector<std::int64_t> smaller = {1000, 16000, 256000, 1000000};
     const std::vector<std::int64_t> threads = {1, 0};
     for (const Method m : kMethods) {
-        const bool main = m == Method::BSpline || m == Method::Phong;
+        const bool main = m == Options{}.method || m == Method::BSpline || m == Method::Phong;
         benchmark::RegisterBenchmark(runName("BM_ScaleBuild", m).c_str(), BM_ScaleBuild, m)
             ->ArgNames({"layout", "faces", "threads"})
             ->ArgsProduct({main ? std::vector<std::int64_t>{kGrid, kShuffled} : std::vector<std::int64_t>{kGrid},
@@ -328,6 +329,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bsnormal_scale_benchmarks: built without Embree: no BM_EmbreeBVH runs\n");
 #endif
     registerAll(with16m);
+    benchmark::AddCustomContext("default_method", std::string(toString(Options{}.method)));  // for scale_report.py
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's run command: installs the dependencies, builds bsn-render and renders the README's
-# pictures: reflection lines (--shading zebra), flat | phong | pn | bspline | Loop subdivision x2, on
+# pictures: reflection lines (--shading zebra), flat | phong | pn | bspline | cubic (the library's
+# default) | Loop subdivision x2, on
 # a close-up of the seed paper's Monkey (zebra_monkey.png) and on the real asset spot_500
 # (data/realasset, public domain; zebra_spot.png), and the paper-lighting comparison, flat | phong |
 # bspline | Loop subdivision x2 on the Ball, Monkey and Torus, to docs/generated/images/comparison.png
@@ -17,7 +18,7 @@ start=$(date +%s.%N)
 dir=$(dirname "$out")
 mkdir -p "$dir"
 render="$build/examples/render/bsn-render"
-zebra=(--shading zebra --compare flat,phong,pn,bspline,subdiv:2 --columns 5 --size 240x240 --samples 2)
+zebra=(--shading zebra --compare flat,phong,pn,bspline,cubic,subdiv:2 --columns 6 --size 240x240 --samples 2)
 "$render" --mesh "$root/examples/render/models/suzanne.obj" --up y --view close "${zebra[@]}" --out "$dir/zebra_monkey.png"
 "$render" --mesh "$root/data/realasset/spot_500.obj" --up y --turn -130 "${zebra[@]}" --out "$dir/zebra_spot.png"
 "$render" --compare flat,phong,bspline,subdiv:2 --columns 2 --size 384x288 --samples 2 --out "$out"

@@ -34,6 +34,7 @@ COLORS = {"flat": "#888888", "phong": "#1f77b4", "bspline": "#d62728", "pn": "#2
 REGIMES = ["exact", "uniform", "area", "angle"]
 WEIGHTINGS = ["uniform", "area", "angle"]
 DEFAULT = "angle"  # Options::weighting's default: the measurements below are why
+DEFAULT_METHOD = "cubic"  # Options::method's default (docs/method.md, section 10)
 # (surface, B-spline's mean error limit as a multiple of Phong's, whether its kink is a target too)
 ERROR_TARGETS = [("torus 48x12", 0.75, True), ("torus 24x8", 0.75, True), ("ellipsoid", 0.75, True),
                  ("UV sphere", 1.0, False), ("icosphere", 1.0, False), ("cylinder", 1.0, False)]
@@ -232,7 +233,8 @@ def weighting_section(rows):
     lines = [
         "## Choice of the default weighting",
         "",
-        "Mean error (degrees) with each weighting, Phong / BSpline, at the paper's resolution. The irregular",
+        "Mean error (degrees) with each weighting, Phong / BSpline / Cubic (the default method), at the paper's",
+        "resolution. The irregular",
         "meshes (vertices jittered, diagonals random) stand for real assets; the regular UV grids flatter uniform",
         "averaging because every vertex sees the same symmetric fan.",
         "",
@@ -245,16 +247,17 @@ def weighting_section(rows):
         cells = []
         for regime in WEIGHTINGS:
             p, b = pick(rows, family, 0, regime, "phong"), pick(rows, family, 0, regime, "bspline")
-            cells.append(f"{fmt(p['mean_deg'])} / {fmt(b['mean_deg'])}" if p and b else "-")
+            c = pick(rows, family, 0, regime, DEFAULT_METHOD)
+            cells.append(f"{fmt(p['mean_deg'])} / {fmt(b['mean_deg'])} / {fmt(c['mean_deg'])}" if p and b and c else "-")
         w(f"| {family} | " + " | ".join(cells) + " |")
     w("")
     irregular = families(rows, True)
     if irregular:
-        sums = {reg: sum(pick(rows, f, 0, reg, "bspline")["mean_deg"] for f in irregular) for reg in WEIGHTINGS}
+        sums = {reg: sum(pick(rows, f, 0, reg, DEFAULT_METHOD)["mean_deg"] for f in irregular) for reg in WEIGHTINGS}
         best = min(sums, key=sums.get)
-        w("On the irregular meshes BSpline's summed mean error is " +
+        w(f"On the irregular meshes the default method's ({DEFAULT_METHOD}) summed mean error is " +
           ", ".join(f"{reg} {sums[reg]:.2f}°" for reg in sums) + f": {best} weighting is the most accurate there.")
-        cylinder = {reg: pick(rows, "cylinder", 0, reg, "bspline") for reg in ("uniform", "angle")}
+        cylinder = {reg: pick(rows, "cylinder", 0, reg, DEFAULT_METHOD) for reg in ("uniform", "angle")}
         if all(cylinder.values()) and cylinder["angle"]["mean_deg"] < EXACT <= cylinder["uniform"]["mean_deg"]:
             w("Angle weighting is also exact on the cylinder, where uniform weighting tilts the boundary normals.")
         if best == DEFAULT:

@@ -19,8 +19,11 @@ METHODS = ["Flat", "Phong", "BSpline", "PN", "Cubic"]
 
 
 def load(path):
+    """The median runs by (kind, method, layout, faces, threads, coherent), and the library's default
+    method as the benchmark binary reported it (issue 13's targets are the default's)."""
+    data = json.load(open(path))
     runs = {}
-    for b in json.load(open(path))["benchmarks"]:
+    for b in data["benchmarks"]:
         if b.get("aggregate_name") != "median":
             continue
         name = b["run_name"]
@@ -31,11 +34,12 @@ def load(path):
             method = "Embree"
         key = (kind, method) + tuple(int(args.get(k, -1)) for k in ("layout", "faces", "threads", "coherent"))
         runs[key] = b
-    return runs
+    return runs, data["context"].get("default_method", "BSpline")
 
 
 def main():
-    runs = load(sys.argv[1])
+    runs, default = load(sys.argv[1])
+    D = default
     machine = Path(sys.argv[2]).read_text().strip()
     results = Path(sys.argv[3]).read_text()
     out = Path(sys.argv[4])
@@ -92,20 +96,20 @@ def main():
         w(f"| {target} | {measured} | {'yes' if ok else 'no'} |")
 
     for faces in (1000000, 4000000):
-        r = ratio(ms(build("BSpline", 0, faces, 0)), ms(build("Embree", 0, faces, 0)))
-        rs = ratio(ms(build("BSpline", 1, faces, 0)), ms(build("Embree", 1, faces, 0)))
+        r = ratio(ms(build(D, 0, faces, 0)), ms(build("Embree", 0, faces, 0)))
+        rs = ratio(ms(build(D, 1, faces, 0)), ms(build("Embree", 1, faces, 0)))
         if r is not None:
-            row(f"BSpline build <= 1.0x Embree BVH, {faces // 1000000}M faces, all threads",
+            row(f"{D} (the default) build <= 1.0x Embree BVH, {faces // 1000000}M faces, all threads",
                 f"{r:.2f}x (grid), {fmt(rs, 2)}x (shuffled)", r <= 1.0 and (rs or 9) <= 1.0)
     worst = None
     for faces in sizes:
-        r = ratio(ms(build("BSpline", 0, faces, 1)), ms(build("Phong", 0, faces, 1)))
+        r = ratio(ms(build(D, 0, faces, 1)), ms(build("Phong", 0, faces, 1)))
         if r is not None and (worst is None or r > worst[0]):
             worst = (r, faces)
     if worst:
-        row("BSpline build <= 2.5x Phong's, every size, 1 thread", f"at most {worst[0]:.2f}x (at {worst[1]} faces)",
+        row(f"{D} build <= 2.5x Phong's, every size, 1 thread", f"at most {worst[0]:.2f}x (at {worst[1]} faces)",
             worst[0] <= 2.5)
-    for method in ("BSpline", "Phong"):
+    for method in (D, "Phong"):
         for layout in (0, 1):
             a, b = nspf(build(method, layout, 1000, 1)), nspf(build(method, layout, 4000000, 1))
             r = ratio(b, a)
@@ -124,19 +128,19 @@ def main():
                 ok = ok and now <= ref[faces]
         row("Phong build not slower than results.md's figures (1 thread; another run, another load)",
             ", ".join(parts), ok)
-    s = ratio(ms(build("BSpline", 0, 1000000, 1)), ms(build("BSpline", 0, 1000000, 0)))
+    s = ratio(ms(build(D, 0, 1000000, 1)), ms(build(D, 0, 1000000, 0)))
     if s is not None:
-        row("speed-up >= 1.7x with 2 threads against 1, BSpline, 1M faces", f"{s:.2f}x", s >= 1.7)
+        row(f"speed-up >= 1.7x with 2 threads against 1, {D}, 1M faces", f"{s:.2f}x", s >= 1.7)
     sp = ratio(ms(build("Phong", 0, 1000000, 1)), ms(build("Phong", 0, 1000000, 0)))
     if sp is not None:
         w(f"| (the same for Phong) | {sp:.2f}x | {'yes' if sp >= 1.7 else 'no'} |")
-    for method in ("BSpline", "Phong"):
+    for method in (D, "Phong"):
         run = build(method, 0, 4000000, 1) or build(method, 0, 1000000, 1)
         if run:
             peak, field = run["peak_bytes_per_face"], run["field_bytes_per_face"]
             row(f"{method} peak heap <= 4x memoryBytes() and <= 512 B per face ({int(run['faces']) // 1000}K faces)",
                 f"{peak:.0f} B/face = {peak / field:.1f}x the field's {field:.0f} B/face", peak <= 4 * field and peak <= 512)
-    for method in ("BSpline", "Phong"):
+    for method in (D, "Phong"):
         refit = runs.get(("BM_Refit", method, 0, 1000000, 1, -1))
         r = ratio(ms(refit), ms(build(method, 0, 1000000, 1)))
         if r is not None:
@@ -148,7 +152,8 @@ def main():
     w("")
     w("ms per build (ns per face in parentheses); Embree's BVH build of the same mesh beside it.")
     w("")
-    columns = [(m, l) for m in ("BSpline", "Phong") for l in (0, 1)] + [(m, 0) for m in ("PN", "Cubic", "Flat")]
+    main = [D] + [m for m in ("BSpline", "Phong") if m != D]
+    columns = [(m, l) for m in main for l in (0, 1)] + [(m, 0) for m in ("PN", "Cubic", "Flat") if m not in main]
     columns += [("Embree", 0), ("Embree", 1)]
     for threads in (1, 0):
         w(f"**{'1 thread' if threads == 1 else 'all threads (2)'}**")
@@ -168,15 +173,15 @@ def main():
                 cells.append("-" if run is None else f"{ms(run):.1f} ({nspf(run):.0f})")
             w(f"| {LAYOUTS[layout]} | " + " | ".join(cells) + " |")
         w("")
-    w("Ratios of the same run: BSpline / Embree and BSpline / Phong (grid).")
+    w(f"Ratios of the same run: {D} (the default) / Embree and {D} / Phong (grid).")
     w("")
-    w("| faces | BSpline/Embree 1 thread | BSpline/Embree all | BSpline/Phong 1 thread | speed-up BSpline 1 -> all | speed-up Phong |")
+    w(f"| faces | {D}/Embree 1 thread | {D}/Embree all | {D}/Phong 1 thread | speed-up {D} 1 -> all | speed-up Phong |")
     w("|---|---|---|---|---|---|")
     for faces in sizes:
-        cells = [ratio(ms(build("BSpline", 0, faces, 1)), ms(build("Embree", 0, faces, 1))),
-                 ratio(ms(build("BSpline", 0, faces, 0)), ms(build("Embree", 0, faces, 0))),
-                 ratio(ms(build("BSpline", 0, faces, 1)), ms(build("Phong", 0, faces, 1))),
-                 ratio(ms(build("BSpline", 0, faces, 1)), ms(build("BSpline", 0, faces, 0))),
+        cells = [ratio(ms(build(D, 0, faces, 1)), ms(build("Embree", 0, faces, 1))),
+                 ratio(ms(build(D, 0, faces, 0)), ms(build("Embree", 0, faces, 0))),
+                 ratio(ms(build(D, 0, faces, 1)), ms(build("Phong", 0, faces, 1))),
+                 ratio(ms(build(D, 0, faces, 1)), ms(build(D, 0, faces, 0))),
                  ratio(ms(build("Phong", 0, faces, 1)), ms(build("Phong", 0, faces, 0)))]
         w(f"| {faces} | " + " | ".join(fmt(c, 2) for c in cells) + " |")
     w("")
@@ -236,7 +241,7 @@ def main():
     # ---- Plot
     fig, ax = plt.subplots(figsize=(8, 5))
     styles = {("BSpline", 0): ("C0", "-"), ("BSpline", 1): ("C0", ":"), ("Phong", 0): ("C1", "-"),
-              ("Phong", 1): ("C1", ":"), ("PN", 0): ("C2", "-"), ("Cubic", 0): ("C3", "-"), ("Flat", 0): ("C4", "-"),
+              ("Phong", 1): ("C1", ":"), ("PN", 0): ("C2", "-"), ("Cubic", 0): ("C3", "-"), ("Cubic", 1): ("C3", ":"), ("Flat", 0): ("C4", "-"),
               ("Embree", 0): ("k", "-"), ("Embree", 1): ("k", ":")}
     for (m, l), (color, style) in styles.items():
         for threads, marker in ((1, "o"), (0, "^")):

@@ -14,12 +14,16 @@ namespace bsnormal {
 enum class Method : std::uint8_t {
     Flat,     ///< the face's geometric normal: faceted
     Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
-    BSpline,  ///< Phong plus a uniform cubic B-spline detail along each edge: smooth (default)
+    /// Phong plus a uniform cubic B-spline detail along each edge (the seed paper's method):
+    /// exact wherever Phong is, 64 bytes per face, about a third of Cubic's time per hit and a
+    /// build 2.6 to 7 times faster; on coarse real meshes about Phong's smoothness, and PN's
+    /// accuracy or worse.
+    BSpline,
     PN,       ///< quadratic normals of curved PN triangles (Vlachos et al. 2001), a baseline
     /// A cubic Bezier triangle of normals from per-vertex Jacobians fitted to PN's edges, with a
-    /// cross-derivative averaging correction (docs/method.md, "The cubic method"): smooth, and
-    /// closer to the surface's normals than PN on the measured assets. Not the default yet: that
-    /// choice waits for timings and more meshes.
+    /// cross-derivative averaging correction (docs/method.md, "The cubic method"): on coarse real
+    /// meshes the smoothest across edges and the closest to the surface's normals; 128 bytes per
+    /// face. The default (docs/method.md, section 10, "Choice of the default method").
     Cubic,
 };
 
@@ -46,7 +50,8 @@ enum class SeamJoining : std::uint8_t {
 };
 
 struct Options {
-    Method method = Method::BSpline;
+    /// Default chosen by measurement on real and held-out meshes: docs/method.md, section 10.
+    Method method = Method::Cubic;
     /// Default chosen by measurement: docs/generated/results.md, "Choice of the default weighting".
     VertexWeighting weighting = VertexWeighting::Angle;
     /// An edge whose dihedral angle (the angle between its two face normals) exceeds this stays

@@ -149,3 +149,20 @@ TEST_CASE("Cubic is closer to the true normals than Phong on a sphere and a toru
         if (s.name.find("torus") != std::string::npos) CHECK(cubic < pn);
     }
 }
+
+TEST_CASE("Cubic: the default method, with angle weighting and every edge smooth", "[cubic]") {
+    // A change of default is a change users see (CHANGELOG): it must be made here on purpose.
+    const Options defaults;
+    CHECK(defaults.method == Method::Cubic);
+    CHECK(defaults.weighting == VertexWeighting::Angle);
+    CHECK(defaults.creaseAngleDegrees == 180.0f);
+    const suite::Surface torus = suite::torus(24, 8);
+    const MeshView view = torus.mesh.viewWithoutNormals();
+    const NormalField byDefault = NormalField::build(view);
+    const NormalField named = NormalField::build(view, {Method::Cubic, VertexWeighting::Angle, 180.0f});
+    CHECK(byDefault.method() == Method::Cubic);
+    std::size_t different = 0;
+    for (std::uint32_t f = 0; f < byDefault.faceCount(); ++f)
+        for (const glm::vec2 at : test::closedTriangleGrid(3)) different += byDefault.evaluateNormal(f, at) != named.evaluateNormal(f, at);
+    CHECK(different == 0);
+}

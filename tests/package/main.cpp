@@ -35,7 +35,7 @@ int main() {
     const glm::vec3 up(0, 0, 1), tilted(0.6427876f, 0, 0.7660444f), viewer(-0.9848078f, 0, 0.1736482f);
     const bool bends = bsnormal::ensureValidReflection(tilted, up, viewer) != tilted &&
                        bsnormal::reflectionThreshold(up, viewer) > 0.f;
-    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f && sameBits && bends && bsnormal::toString(field.method()) == "BSpline"
+    return std::abs(length - 1.0f) < 1e-5f && n.z > 0.5f && sameBits && bends && bsnormal::toString(field.method()) == "Cubic"
                ? 0
                : 1;
 }
