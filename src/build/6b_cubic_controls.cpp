@@ -43,41 +43,47 @@ struct Exponents {
 constexpr Exponents kExponents[10] = {{{3, 0, 0}}, {{0, 3, 0}}, {{0, 0, 3}}, {{2, 1, 0}}, {{1, 2, 0}},
                                       {{0, 2, 1}}, {{0, 1, 2}}, {{1, 0, 2}}, {{2, 0, 1}}, {{1, 1, 1}}};
 
-double power(double x, int n) {
-    double r = 1.0;
-    for (int i = 0; i < n; ++i) r *= x;
-    return r;
+// The degree-2 Bernstein polynomial of exponents b at weights w: 2! / (b_0! b_1! b_2!) times the
+// powers, multiplied in that order; with the factors of 1 left out, which is exact: w_k w_k for
+// an exponent 2, (2 w_i) w_j (i < j) for two exponents 1.
+double bernstein2(const int b[3], const double w[3]) {
+    for (int k = 0; k < 3; ++k)
+        if (b[k] == 2) return w[k] * w[k];
+    const int i = b[0] ? 0 : 1, j = b[2] ? 2 : 1;
+    return 2.0 * w[i] * w[j];
 }
 
-// Bernstein polynomial of exponents e (degree 2 or 3) at weights w.
-double bernstein(const int e[3], const double w[3]) {
-    constexpr double factorial[4] = {1.0, 1.0, 2.0, 6.0};
-    const int n = e[0] + e[1] + e[2];
-    return factorial[n] / (factorial[e[0]] * factorial[e[1]] * factorial[e[2]]) * power(w[0], e[0]) *
-           power(w[1], e[1]) * power(w[2], e[2]);
-}
-
-// The derivative of the cubic in weight a (of the 3-variable polynomial).
+// The derivative of the cubic in weight a (of the 3-variable polynomial): 3 times the sum over the
+// controls with a positive exponent of a of B^2_{e - 1_a}(w) c. A term with a positive power of
+// a zero weight is an exact zero and is skipped (the correction samples edges, where one or two
+// weights are zero): the sum is bit for bit the full one's, for finite controls.
 glm::dvec3 partial(const Cubic& f, const double w[3], int a) {
     glm::dvec3 d(0.0);
     for (int i = 0; i < 10; ++i) {
         if (kExponents[i].e[a] == 0) continue;
         int b[3] = {kExponents[i].e[0], kExponents[i].e[1], kExponents[i].e[2]};
         --b[a];
-        d += 3.0 * bernstein(b, w) * f.c[std::size_t(i)];
+        if ((b[0] > 0 && w[0] == 0.0) || (b[1] > 0 && w[1] == 0.0) || (b[2] > 0 && w[2] == 0.0)) continue;
+        d += 3.0 * bernstein2(b, w) * f.c[std::size_t(i)];
     }
     return d;
 }
 
-// The derivative of the cubic along the in-plane direction u of a face with points p, unit normal n.
-glm::dvec3 directional(const Cubic& f, const glm::dvec3 p[3], const glm::dvec3& n, const double w[3],
-                       const glm::dvec3& u) {
+// The gradients, in a face's plane, of its three weights: what turns a direction into weight rates.
+struct WeightGradients {
+    glm::dvec3 g[3];
+};
+WeightGradients weightGradients(const glm::dvec3 p[3], const glm::dvec3& n) {
     const double twiceArea = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    WeightGradients out;
+    for (int a = 0; a < 3; ++a) out.g[a] = glm::cross(n, p[(a + 2) % 3] - p[(a + 1) % 3]) / twiceArea;
+    return out;
+}
+
+// The derivative of the cubic along the in-plane direction u of a face with weight gradients g.
+glm::dvec3 directional(const Cubic& f, const WeightGradients& gradients, const double w[3], const glm::dvec3& u) {
     glm::dvec3 d(0.0);
-    for (int a = 0; a < 3; ++a) {
-        const glm::dvec3 gradient = glm::cross(n, p[(a + 2) % 3] - p[(a + 1) % 3]) / twiceArea;
-        d += glm::dot(gradient, u) * partial(f, w, a);
-    }
+    for (int a = 0; a < 3; ++a) d += glm::dot(gradients.g[a], u) * partial(f, w, a);
     return d;
 }
 
@@ -323,6 +329,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             glm::dvec3 pf[3];
             for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
             const Cubic F = cubicOf(f);
+            const WeightGradients gradientsF = weightGradients(pf, geometry.normal[f]);
             for (int k = 0; k < 3; ++k) {
                 const std::size_t c = 3 * f + std::size_t(k);
                 if (joined[c] == kNone) continue;
@@ -338,6 +345,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
                 if (!(height > 0.0) || !std::isfinite(height)) continue;
                 const Cubic G = cubicOf(g);
+                const WeightGradients gradientsG = weightGradients(pg, geometry.normal[g]);
                 // The kink target: the sum of the two cross derivatives that the ends' fitted maps
                 // give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
                 const glm::dvec3 both = uf + ug;
@@ -352,8 +360,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                     wf[k1] = ts[s];
                     wg[kg] = ts[s];  // g runs the edge the other way
                     wg[kg1] = 1.0 - ts[s];
-                    const glm::dvec3 df = directional(F, pf, geometry.normal[f], wf, uf);
-                    const glm::dvec3 dg = directional(G, pg, geometry.normal[g], wg, ug);
+                    const glm::dvec3 df = directional(F, gradientsF, wf, uf);
+                    const glm::dvec3 dg = directional(G, gradientsG, wg, ug);
                     const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
                     v[s] = height * (0.5 * (df - dg) - df + 0.5 * target);
                     ok = ok && finite(v[s]);
