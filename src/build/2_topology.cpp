@@ -11,52 +11,88 @@
 
 namespace bsnormal::detail {
 
+namespace {
+
+// Sorts a group of half-edges with one smaller end by (larger end, half-edge) and returns how
+// many edges (runs of one larger end) it holds. `scratch` holds the keys: larger end above, half-edge below.
+template <class Hi>
+std::uint32_t sortByLargerEnd(std::span<std::uint32_t> group, Hi hi, Buffer<std::uint64_t>& scratch) {
+    const std::size_t n = group.size();
+    if (n == 0) return 0;
+    scratch.resize(n);
+    for (std::size_t i = 0; i < n; ++i) scratch[i] = std::uint64_t(hi(group[i])) << 32 | group[i];
+    // Groups hold a vertex's edges to its higher neighbours: a handful, where insertion sort is
+    // fastest; a hub vertex's many take std::sort's O(n log n). The keys are distinct (the
+    // half-edge is part of them): every sort gives the same order.
+    if (n <= 32) {
+        for (std::size_t i = 1; i < n; ++i) {
+            const std::uint64_t x = scratch[i];
+            std::size_t j = i;
+            for (; j > 0 && scratch[j - 1] > x; --j) scratch[j] = scratch[j - 1];
+            scratch[j] = x;
+        }
+    } else {
+        std::sort(scratch.begin(), scratch.begin() + std::ptrdiff_t(n));
+    }
+    std::uint32_t edges = 1;
+    group[0] = std::uint32_t(scratch[0]);
+    for (std::size_t i = 1; i < n; ++i) {
+        group[i] = std::uint32_t(scratch[i]);
+        edges += (scratch[i] >> 32) != (scratch[i - 1] >> 32) ? 1u : 0u;
+    }
+    return edges;
+}
+
+}  // namespace
+
 EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
     const auto cornerCount = static_cast<std::uint32_t>(triangles.size() * 3);
-    auto lo = [&](std::uint32_t h) {
-        return std::min(vertexAt(triangles, h), vertexAt(triangles, nextCorner(h)));
-    };
     auto hi = [&](std::uint32_t h) {
         return std::max(vertexAt(triangles, h), vertexAt(triangles, nextCorner(h)));
     };
-
-    // The half-edges with two distinct ends, in increasing order: each chunk counts its own, then
-    // writes them at its place.
-    auto isLive = [&](std::size_t h) { return lo(std::uint32_t(h)) != hi(std::uint32_t(h)); };
-    Buffer<std::uint32_t> live;
-    {
-        const Buffer<std::uint32_t> offset = keptBeforeChunks(threads, cornerCount, isLive);
-        live.resize(offset.back());
-        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-            std::uint32_t at = offset[chunk];
-            for (auto h = std::uint32_t(begin); h < end; ++h)
-                if (isLive(h)) live[at++] = h;
-        });
+    // The half-edges grouped by their smaller end, increasing within a group; those whose two ends
+    // are one vertex under one more key, vertexCount, last.
+    const auto loOrNone = [&](std::uint32_t h) {
+        const std::uint32_t a = vertexAt(triangles, h), b = vertexAt(triangles, nextCorner(h));
+        return a == b ? std::uint32_t(vertexCount) : std::min(a, b);
+    };
+    EdgeTopology topology;
+    Buffer<std::uint32_t> start;
+    topology.halfEdges = groupByKey(threads, cornerCount, vertexCount + 1, loOrNone, start);
+    Buffer<std::uint32_t>& sorted = topology.halfEdges;
+    const std::uint32_t liveCount = start[vertexCount];
+    topology.edgeOfHalfEdge.resize(cornerCount);
+    for (std::uint32_t i = liveCount; i < cornerCount; ++i) topology.edgeOfHalfEdge[sorted[i]] = kNone;
+    if (liveCount < cornerCount) {
+        sorted.resize(liveCount);
+        sorted.shrink_to_fit();  // rare: only where faces repeat a vertex
     }
 
-    // LSD radix order: by the larger end, then stably by the smaller one.
-    const Buffer<std::uint32_t> byHi = stableCountingSort(threads, live, vertexCount, hi);
-    live = {};
-    EdgeTopology topology;
-    topology.halfEdges = stableCountingSort(threads, byHi, vertexCount, lo);
-
-    // An edge starts where the pair (lo, hi) changes: each chunk numbers its starts from the
-    // count of those before it.
-    parallelFill(threads, topology.edgeOfHalfEdge, cornerCount, kNone);
-    const Buffer<std::uint32_t>& sorted = topology.halfEdges;
-    auto starts = [&](std::size_t i) {
-        return i == 0 || lo(sorted[i]) != lo(sorted[i - 1]) || hi(sorted[i]) != hi(sorted[i - 1]);
-    };
-    const Buffer<std::uint32_t> edgesBefore = keptBeforeChunks(threads, sorted.size(), starts);
-    topology.first.resize(std::size_t(edgesBefore.back()) + 1);
-    forEachChunk(threads, sorted.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        std::uint32_t edge = edgesBefore[chunk];  // edges started before this chunk
-        for (std::size_t i = begin; i < end; ++i) {
-            if (starts(i)) topology.first[edge++] = static_cast<std::uint32_t>(i);
-            topology.edgeOfHalfEdge[sorted[i]] = edge - 1;
-        }
+    // Each group sorted by larger end (then half-edge): the order of (smaller end, larger end,
+    // half-edge), an edge's half-edges adjacent and increasing. Ranges of groups, each counting
+    // its edges, then numbering them from the count of those before it.
+    const std::size_t ranges = chunkCount(threads, vertexCount);
+    Buffer<std::uint32_t> edgesBefore(ranges + 1, 0);
+    forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+        Buffer<std::uint64_t> scratch;
+        std::uint32_t edges = 0;
+        for (std::size_t v = begin; v < end; ++v)
+            edges += sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, hi, scratch);
+        edgesBefore[range + 1] = edges;
     });
-    topology.first.back() = static_cast<std::uint32_t>(sorted.size());
+    for (std::size_t i = 1; i <= ranges; ++i) edgesBefore[i] += edgesBefore[i - 1];
+    topology.first.resize(std::size_t(edgesBefore.back()) + 1);
+    forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+        std::uint32_t edge = edgesBefore[range];  // edges started before this range
+        for (std::size_t v = begin; v < end; ++v)
+            for (std::uint32_t i = start[v], previous = kNone; i < start[v + 1]; ++i) {
+                const std::uint32_t h = sorted[i], larger = hi(h);
+                if (larger != previous) topology.first[edge++] = i;
+                previous = larger;
+                topology.edgeOfHalfEdge[h] = edge - 1;
+            }
+    });
+    topology.first.back() = liveCount;
     return topology;
 }
 

@@ -27,8 +27,10 @@ struct EdgeTopology {
     }
 };
 
-/// Groups the half-edges by undirected edge with two counting-sort passes: O(V + F) time and
-/// memory, whatever the valences; the same result for any thread count.
+/// Groups the half-edges by undirected edge: a counting sort by the smaller end, then each
+/// vertex's group sorted by the larger end (insertion sort on the few of a usual vertex,
+/// std::sort on a hub's): O(V + F) time and memory on bounded valences, O(F log F) at worst; the
+/// same result for any thread count.
 EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads = 1);
 
 /// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),

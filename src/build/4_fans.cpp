@@ -136,6 +136,19 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     // until the roots have their numbers.
     Fans fans;
     fans.fanOfCorner.resize(cornerCount);
+    if (chunkCount(threads, cornerCount) == 1) {
+        // On one thread, in one pass: a root is a corner's smallest, numbered when first met,
+        // and the corners after it read its number. Then the fans' vertices, at their roots.
+        std::uint32_t fanCount = 0;
+        for (std::uint32_t c = 0; c < cornerCount; ++c) {
+            const std::uint32_t root = sets.find<false>(c);
+            fans.fanOfCorner[c] = root == c ? fanCount++ : fans.fanOfCorner[root];
+        }
+        fans.vertexOfFan.resize(fanCount);
+        for (std::uint32_t c = 0, fan = 0; fan < fanCount; ++c)
+            if (fans.fanOfCorner[c] == fan) fans.vertexOfFan[fan++] = vertexAt(triangles, c);
+        return fans;
+    }
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = sets.root(c);
     });

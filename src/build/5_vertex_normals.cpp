@@ -195,7 +195,8 @@ private:
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
                           VertexWeighting weighting, std::span<const glm::vec3> supplied,
-                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads) {
+                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads,
+                          bool keepCornerGroups) {
     if (!supplied.empty()) {
         const std::size_t fanCount = fans.count();
         fans.normal.resize(fanCount);
@@ -225,7 +226,24 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     const CornerWeights weights{positions, triangles, geometry, weighting};
     fans.normal.resize(fans.count());
     Buffer<std::uint8_t> cancelled(fans.count(), 0);
-    {
+    if (!fans.hasCornerGroups() && !keepCornerGroups && chunkCount(threads, fans.count()) == 1) {
+        // On one thread, with no groups wanted after, that loop itself: the same additions in the
+        // same order for each fan, without the pass and the memory of grouping the corners.
+        Buffer<double> weightSum(fans.count(), 0.0);
+        std::fill(fans.normal.begin(), fans.normal.end(), glm::dvec3(0.0));
+        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
+            if (geometry.degenerate(c / 3)) continue;
+            const std::uint32_t fan = fans.fanOfCorner[c];
+            const double w = weights(c);
+            fans.normal[fan] += w * geometry.normal[c / 3];
+            weightSum[fan] += w;
+        }
+        for (std::size_t fan = 0; fan < fans.count(); ++fan) {
+            glm::dvec3& sum = fans.normal[fan];
+            cancelled[fan] = cancels(sum, weightSum[fan]);
+            if (!cancelled[fan]) sum = sum / glm::length(sum);  // a cancelled fan's is set below
+        }
+    } else {
         // Kept in the fans: step 6 reads the same groups wherever no fan is split below.
         if (!fans.hasCornerGroups()) fans.byFan = groupCornersByFan(fans, threads);
         const Buffer<std::uint32_t>& start = fans.byFan->start;

@@ -74,7 +74,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads, prepared ? &prepared->joinableFans : nullptr);
     // The fold rule regroups the corners of folded fans by the smooth edges between them.
     computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
-                         crease, threads);
+                         crease, threads, options.method == Method::BSpline);
     if (options.method != Method::BSpline) fans.byFan.reset();  // only the B-spline's step 6 reads them
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
