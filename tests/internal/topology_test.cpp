@@ -7,8 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <set>
+#include <vector>
 
 using namespace bsnormal::detail;
 
@@ -46,6 +48,56 @@ TEST_CASE("buildEdgeTopology: non-manifold edges and degenerate half-edges", "[t
         total += h.size();
     }
     CHECK(total == 11);
+}
+
+namespace {
+
+// The edge table by definition: edges in increasing (smaller end, larger end), each with its
+// half-edges in increasing order; half-edges whose ends are one vertex in none.
+void checkAgainstDefinition(const std::vector<glm::uvec3>& tris, const EdgeTopology& t) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edges;
+    for (std::uint32_t h = 0; h < 3 * tris.size(); ++h) {
+        const std::uint32_t a = vertexAt(tris, h), b = vertexAt(tris, nextCorner(h));
+        if (a != b) edges[{std::min(a, b), std::max(a, b)}].push_back(h);
+    }
+    std::vector<std::uint32_t> edgeOfHalfEdge(3 * tris.size(), kNone), first, halfEdges;
+    for (const auto& [ends, of] : edges) {
+        first.push_back(std::uint32_t(halfEdges.size()));
+        for (std::uint32_t h : of) edgeOfHalfEdge[h] = std::uint32_t(first.size() - 1);
+        halfEdges.insert(halfEdges.end(), of.begin(), of.end());
+    }
+    first.push_back(std::uint32_t(halfEdges.size()));
+    CHECK(std::vector<std::uint32_t>(t.first.begin(), t.first.end()) == first);
+    CHECK(std::vector<std::uint32_t>(t.halfEdges.begin(), t.halfEdges.end()) == halfEdges);
+    CHECK(std::vector<std::uint32_t>(t.edgeOfHalfEdge.begin(), t.edgeOfHalfEdge.end()) == edgeOfHalfEdge);
+}
+
+}  // namespace
+
+TEST_CASE("buildEdgeTopology: a hub vertex of 300 faces, repeated faces and degenerate half-edges give the edges by definition", "[topology]") {
+    // Vertex 0 is the smaller end of 600 half-edges (the sort of a hub's group), vertex 1000 the
+    // larger end of 300; faces repeat (non-manifold edges) and some repeat a vertex.
+    std::vector<glm::uvec3> tris;
+    for (std::uint32_t i = 0; i < 300; ++i) tris.push_back({0, 1 + (i * 7) % 300, 1 + (i * 7 + 1) % 300});
+    for (std::uint32_t i = 0; i < 300; ++i) tris.push_back({1 + (i * 11) % 300, 1000, 1 + (i * 11 + 5) % 300});
+    for (std::uint32_t i = 0; i < 40; ++i) tris.push_back(tris[(i * 37) % tris.size()]);
+    for (std::uint32_t i = 0; i < 20; ++i) tris.push_back({500 + i, 500 + i, 0});
+    checkAgainstDefinition(tris, buildEdgeTopology(tris, 1001));
+}
+
+TEST_CASE("buildEdgeTopology: any thread count gives the edges by definition on a random soup of 30000 vertices", "[topology]") {
+    // Enough vertices for several ranges of groups; random triangles give groups of every size.
+    std::vector<glm::uvec3> tris;
+    std::uint32_t x = 12345;
+    const auto next = [&] { return (x = x * 1664525u + 1013904223u) >> 8; };
+    for (int i = 0; i < 40000; ++i) {
+        const std::uint32_t a = next() % 30000, b = i % 50 == 0 ? a : next() % 30000, c = next() % 30000;
+        tris.push_back({a, b, i % 3 == 0 ? c % 64 : c});  // vertices below 64 are hubs
+    }
+    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+        INFO("threads " << threads);
+        checkAgainstDefinition(tris, buildEdgeTopology(tris, 30000, threads));
+    }
 }
 
 TEST_CASE("findFans: a crease splits the corners around a vertex into two fans", "[topology]") {
