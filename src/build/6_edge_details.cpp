@@ -364,6 +364,23 @@ Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
         const bool sameEnd = first.fj == own.fj || stored(first.fj) == stored(own.fj);
         return sameStart && sameEnd ? h : kNone;
     };
+    const auto copy = [&](std::uint32_t c, std::uint32_t h) {
+        const bool same = canonicalEdge(h, triangles, fans).forward == canonicalEdge(c, triangles, fans).forward;
+        details[c].mid = details[h].mid;
+        details[c].skew = same ? details[h].skew : -details[h].skew;
+    };
+    if (chunkCount(threads, details.size()) == 1) {
+        // On one thread, one pass: a half-edge copies from a lower one, already computed.
+        for (std::uint32_t c = 0; c < details.size(); ++c) {
+            if (geometry.degenerate(c / 3)) {
+                details[c] = EdgeDetail{};  // flat fans, no detail
+                continue;
+            }
+            if (const std::uint32_t h = copiesFrom(c); h != kNone) copy(c, h);
+            else details[c] = edgeDetail(hoods, canonicalEdge(c, triangles, fans), fans, normalsFromPositions);
+        }
+        return details;
+    }
     forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) {
             if (geometry.degenerate(c / 3)) {
@@ -377,11 +394,7 @@ Buffer<EdgeDetail> computeEdgeDetails(std::span<const glm::vec3> positions,
     forEachChunk(threads, details.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) {
             if (geometry.degenerate(c / 3)) continue;
-            const std::uint32_t h = copiesFrom(c);
-            if (h == kNone) continue;
-            const bool same = canonicalEdge(h, triangles, fans).forward == canonicalEdge(c, triangles, fans).forward;
-            details[c].mid = details[h].mid;
-            details[c].skew = same ? details[h].skew : -details[h].skew;
+            if (const std::uint32_t h = copiesFrom(c); h != kNone) copy(c, h);
         }
     });
     return details;
