@@ -15,6 +15,7 @@
 #include <cstring>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 namespace bsnormal::detail {
 namespace {
@@ -107,10 +108,11 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // the fit's sums (order-dependent in floating point) on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
-    Buffer<glm::dvec3> normal(cornerCount);
+    Buffer<glm::dvec3> normalArray(cornerCount);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c) normal[c] = cubicCornerNormal(fans, c);
+        for (std::size_t c = begin; c < end; ++c) normalArray[c] = cubicCornerNormal(fans, c);
     });
+    auto normal = [&](std::size_t corner) { return normalArray[corner]; };
 
     // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
     // (supplied normals across a crease) share one, so that the fit sees all their edges.
@@ -149,7 +151,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
                 vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
                 continue;
-            if (normal[a] != normal[nextCorner(b)] || normal[nextCorner(a)] != normal[b]) continue;
+            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
             joined[a] = b;
             joined[b] = a;
         }
@@ -167,7 +169,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             for (int side = 0; side < 2; ++side) {
                 const std::size_t j = neighbour(c, side);
                 pnStep[2 * c + std::size_t(side)] =
-                    2.0 * (pnMidEdgeNormal(position(c), normal[c], position(j), normal[j]) - normal[c]);
+                    2.0 * (pnMidEdgeNormal(position(c), normal(c), position(j), normal(j)) - normal(c));
             }
     });
 
@@ -259,7 +261,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     };
     auto step = [&](std::size_t from, int side) {
         const glm::dvec3 e = position(neighbour(from, side)) - position(from);
-        const glm::dvec3& n = normal[from];
+        const glm::dvec3 n = normal(from);
         const glm::dvec3 je = jacobian[groupOf(from)] * e;
         return Step{limited(pnStep[2 * from + std::size_t(side)], kCubicLargestStep),
                     limited(je - glm::dot(je, n) * n, kCubicLargestStep)};
@@ -292,7 +294,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         for (std::size_t f = begin; f < end; ++f) {
             double spread = 0.0;
             for (int k = 0; k < 3; ++k)
-                spread = std::max(spread, angleDegrees(normal[3 * f + k], normal[3 * f + (k + 1) % 3]));
+                spread = std::max(spread, angleDegrees(normal(3 * f + k), normal(3 * f + (k + 1) % 3)));
             out.centre[f] =
                 std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
         }
@@ -303,7 +305,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         Cubic q;
         glm::dvec3 n[3], edge[6];
         for (int k = 0; k < 3; ++k) {
-            n[k] = normal[3 * f + k];
+            n[k] = normal(3 * f + k);
             q.c[std::size_t(k)] = n[k];
         }
         for (int k = 0; k < 3; ++k) {
@@ -323,51 +325,76 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
     // average of their two cross derivatives; V = (face height) x (the change face f needs).
+    // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
+    // false when not finite. The kink target: the sum of the two cross derivatives that the
+    // ends' fitted maps give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
+    constexpr double ts[3] = {0.0, 0.5, 1.0};
+    auto side = [&](std::size_t c, const glm::dvec3 own[3], const glm::dvec3 other[3], const glm::dvec3& both,
+                    double height, glm::dvec3 v[3]) {
+        const std::size_t c1 = nextCorner(std::uint32_t(c));
+        const double kinkWeight = cubicGate(edgeResidual(c, c1), kCubicKinkGate);
+        const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(c1)] * both;
+        bool ok = true;
+        for (int s = 0; s < 3; ++s) {
+            const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
+            v[s] = height * (0.5 * (own[s] - other[s]) - own[s] + 0.5 * target);
+            ok = ok && finite(v[s]);
+        }
+        return ok;
+    };
+    // The face's height over its edge k; 0 where there is none.
+    auto heightOver = [](const glm::dvec3 p[3], int k) {
+        const glm::dvec3 chord = p[(k + 1) % 3] - p[k];
+        const double height = glm::length(glm::cross(chord, p[(k + 2) % 3] - p[k])) / glm::length(chord);
+        return height > 0.0 && std::isfinite(height) ? height : 0.0;
+    };
     out.correction.assign(3 * cornerCount, glm::dvec3(0.0));
+    // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
+    // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
+    // face computed its own side.
     forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
+            if (geometry.degenerate(f)) continue;
             glm::dvec3 pf[3];
             for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
-            const Cubic F = cubicOf(f);
-            const WeightGradients gradientsF = weightGradients(pf, geometry.normal[f]);
+            std::optional<Cubic> F;
+            WeightGradients gradientsF{};
             for (int k = 0; k < 3; ++k) {
-                const std::size_t c = 3 * f + std::size_t(k);
-                if (joined[c] == kNone) continue;
-                const std::size_t g = joined[c] / 3;
-                const int kg = int(joined[c] % 3);
-                if (geometry.degenerate(f) || geometry.degenerate(g)) continue;
+                const std::size_t c = 3 * f + std::size_t(k), cg = joined[c];
+                if (cg == kNone || cg < c) continue;
+                const std::size_t g = cg / 3;
+                const int kg = int(cg % 3);
+                if (geometry.degenerate(g)) continue;
                 glm::dvec3 pg[3];
                 for (int i = 0; i < 3; ++i) pg[i] = position(3 * g + std::size_t(i));
+                const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
+                if (heightF == 0.0 && heightG == 0.0) continue;
                 const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
-                const glm::dvec3 chord = pf[k1] - pf[k];
-                const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], chord));
+                const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], pf[k1] - pf[k]));
                 const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
-                const double height = glm::length(glm::cross(chord, pf[(k + 2) % 3] - pf[k])) / glm::length(chord);
-                if (!(height > 0.0) || !std::isfinite(height)) continue;
+                if (!F) {
+                    F = cubicOf(f);
+                    gradientsF = weightGradients(pf, geometry.normal[f]);
+                }
                 const Cubic G = cubicOf(g);
                 const WeightGradients gradientsG = weightGradients(pg, geometry.normal[g]);
-                // The kink target: the sum of the two cross derivatives that the ends' fitted maps
-                // give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
-                const glm::dvec3 both = uf + ug;
-                const double kinkWeight = cubicGate(edgeResidual(c, 3 * f + std::size_t(k1)), kCubicKinkGate);
-                const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(3 * f + std::size_t(k1))] * both;
-                const double ts[3] = {0.0, 0.5, 1.0};
-                glm::dvec3 v[3];
-                bool ok = true;
+                glm::dvec3 df[3], dg[3];  // at t = ts[s] along f's direction of the edge
                 for (int s = 0; s < 3; ++s) {
                     double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
                     wf[k] = 1.0 - ts[s];
                     wf[k1] = ts[s];
-                    wg[kg] = ts[s];  // g runs the edge the other way
+                    wg[kg] = ts[s];
                     wg[kg1] = 1.0 - ts[s];
-                    const glm::dvec3 df = directional(F, gradientsF, wf, uf);
-                    const glm::dvec3 dg = directional(G, gradientsG, wg, ug);
-                    const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
-                    v[s] = height * (0.5 * (df - dg) - df + 0.5 * target);
-                    ok = ok && finite(v[s]);
+                    df[s] = directional(*F, gradientsF, wf, uf);
+                    dg[s] = directional(G, gradientsG, wg, ug);
                 }
-                if (!ok) continue;
-                for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
+                glm::dvec3 v[3];
+                if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v))
+                    for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
+                // g's side, in g's direction: t there is 1 - t here (exact for 0, 1/2 and 1).
+                const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
+                if (heightG > 0.0 && side(cg, dgReversed, dfReversed, ug + uf, heightG, v))
+                    for (int s = 0; s < 3; ++s) out.correction[3 * cg + std::size_t(s)] = v[s];
             }
         }
     });
