@@ -88,10 +88,18 @@ glm::dvec3 directional(const Cubic& f, const WeightGradients& gradients, const d
     return d;
 }
 
+glm::dvec3 roundedToFloat(const glm::dvec3& v) {
+    // Through a volatile: GCC 12.2 at -O2 and -O3 vectorizes glm::dvec3(glm::vec3(v)), and even
+    // double(float(v.x)) for x and y, into a plain copy of the doubles, dropping the rounding
+    // (seen in its assembly; clang keeps it), so the fit saw other normals than the records keep.
+    volatile float r[3] = {float(v.x), float(v.y), float(v.z)};
+    return {r[0], r[1], r[2]};
+}
+
 }  // namespace
 
 glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner) {
-    return glm::dvec3(glm::vec3(fans.normal[fans.fanOfCorner[corner]]));
+    return roundedToFloat(fans.normal[fans.fanOfCorner[corner]]);
 }
 
 glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], double s) {
@@ -108,11 +116,9 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // the fit's sums (order-dependent in floating point) on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
-    Buffer<glm::dvec3> normalArray(cornerCount);
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c) normalArray[c] = cubicCornerNormal(fans, c);
-    });
-    auto normal = [&](std::size_t corner) { return normalArray[corner]; };
+    // Read from the fans where needed, not copied: a per-corner array would be 72 bytes a face of
+    // fresh pages, and on this build's scale their first touch costs more than the lookups.
+    auto normal = [&](std::size_t corner) { return cubicCornerNormal(fans, corner); };
 
     // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
     // (supplied normals across a crease) share one, so that the fit sees all their edges.
@@ -131,7 +137,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
         for (std::size_t i = 0; i < order.size(); ++i) {
-            if (i == 0 || key(order[i]) != key(order[i - 1])) groupNormal.emplace_back(glm::vec3(fans.normal[order[i]]));
+            if (i == 0 || key(order[i]) != key(order[i - 1])) groupNormal.push_back(roundedToFloat(fans.normal[order[i]]));
             groupOfFan[order[i]] = std::uint32_t(groupNormal.size() - 1);
         }
     }
