@@ -153,13 +153,38 @@ BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorag
     return phongAvx2(static_cast<const PhongFace*>(records)[face], s->vertexNormals.data(), *s, face, uv);
 }
 
+// Two consecutive int16 triples at p (p[0..2], p[3..5]) as floats, one per 128-bit half (lane 3
+// of each: a neighbouring int16, finite): one 16-byte widening load and a lane shuffle instead of
+// two loads, widenings and conversions. The load reads p[0..7]: callers keep that in the record.
+BSNORMAL_TARGET inline __m256 int16x3x2Avx2(const std::int16_t* p) {
+    const __m256i words = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+    return _mm256_cvtepi32_ps(_mm256_permutevar8x32_epi32(words, _mm256_setr_epi32(0, 1, 2, 3, 3, 4, 5, 6)));
+}
+
+template <int lane>
+BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
+    return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
+}
+
+// finishAvx2's normalization with the squared length summed as _mm_dp_ps(n, n, 0x7f) sums it,
+// ((x x + y y) + z z), hence the same bits, in fewer operations than a dot-product instruction.
+BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const FieldStorage& s, std::uint32_t face) noexcept {
+    if (clamped) [[unlikely]] {
+        const glm::vec3 v = toVec3(n);
+        return clampedAvx2(v.x, v.y, v.z, s, face);
+    }
+    const __m128 sq = _mm_mul_ps(n, n);
+    const __m128 sum = _mm_add_ss(_mm_add_ss(sq, _mm_movehdup_ps(sq)), _mm_movehl_ps(sq, sq));
+    return toVec3(_mm_div_ps(n, _mm_sqrt_ps(_mm_broadcastss_ps(sum))));
+}
+
 // Cubic with AVX2 + FMA: cubicBlendScalar's arithmetic with the three corners, edges and
 // correction terms in the lanes of one register each, so that the weights take a few vector
-// operations instead of scalar loops, and the 45 stored integers are widened four at a time.
-BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
-                                          glm::vec2 uv) noexcept {
-    assert(face < s->faceCount);
-    const CubicFace& r = static_cast<const CubicFace*>(records)[face];
+// operations instead of scalar loops. The two sums over each edge's controls (near, far) and two
+// of the three over the correction's values (t = 0, 1/2) run in the halves of one 256-bit
+// register: the same operations per lane as one 128-bit register each, in half the instructions.
+BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
+                                           glm::vec2 uv) noexcept {
     // x = (a, b, c, 0); edge k runs from corner k to `next` (k + 1), `previous` is corner k + 2.
     const __m128 x = cornerWeightsAvx2(uv);
     const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
@@ -184,13 +209,13 @@ BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorag
     __m128 normals = _mm_mul_ps(broadcastAvx2<0>(corner), n0);
     normals = _mm_fmadd_ps(broadcastAvx2<1>(corner), n1, normals);
     normals = _mm_fmadd_ps(broadcastAvx2<2>(corner), n2, normals);
-    __m128 offsets = _mm_mul_ps(broadcastAvx2<0>(near), int16x3Avx2(r.edge[0][0]));
-    __m128 offsetsFar = _mm_mul_ps(broadcastAvx2<0>(far), int16x3Avx2(r.edge[0][1]));
-    offsets = _mm_fmadd_ps(broadcastAvx2<1>(near), int16x3Avx2(r.edge[1][0]), offsets);
-    offsetsFar = _mm_fmadd_ps(broadcastAvx2<1>(far), int16x3Avx2(r.edge[1][1]), offsetsFar);
-    offsets = _mm_fmadd_ps(broadcastAvx2<2>(near), int16x3Avx2(r.edge[2][0]), offsets);
-    offsetsFar = _mm_fmadd_ps(broadcastAvx2<2>(far), int16x3Avx2(r.edge[2][1]), offsetsFar);
-    __m128 n = _mm_fmadd_ps(_mm_set1_ps(s->edgeScale), _mm_add_ps(offsets, offsetsFar), normals);
+    // Low half: the controls next to corner k times near_k; high half: next to k + 1 times far_k.
+    const __m256 nearFar = _mm256_set_m128(far, near);
+    __m256 offsets = _mm256_mul_ps(broadcastPair<0>(nearFar), int16x3x2Avx2(r.edge[0][0]));
+    offsets = _mm256_fmadd_ps(broadcastPair<1>(nearFar), int16x3x2Avx2(r.edge[1][0]), offsets);
+    offsets = _mm256_fmadd_ps(broadcastPair<2>(nearFar), int16x3x2Avx2(r.edge[2][0]), offsets);
+    const __m128 offsetSum = _mm_add_ps(_mm256_castps256_ps128(offsets), _mm256_extractf128_ps(offsets, 1));
+    __m128 n = _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), offsetSum, normals);
     if (r.corrected()) {
         // E = sum_k omega_k lambda_k V_k(t_k) as in cubicBlendScalar: omega_k = a_k^2 / sum a_j^2
         // with a_k = x_k x_{k+1}, lambda_k = x_{k+2}, t_k = x_{k+1} / (x_k + x_{k+1}).
@@ -211,19 +236,40 @@ BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorag
             const __m128 l0 = _mm_mul_ps(weight, _mm_mul_ps(rest, _mm_fnmadd_ps(two, t, one)));
             const __m128 l1 = _mm_mul_ps(weight, _mm_mul_ps(_mm_set1_ps(4.0f), _mm_mul_ps(t, rest)));
             const __m128 l2 = _mm_mul_ps(weight, _mm_mul_ps(t, _mm_fmsub_ps(two, t, one)));
-            __m128 e0 = _mm_mul_ps(broadcastAvx2<0>(l0), int16x3Avx2(r.correction[0][0]));
-            __m128 e1 = _mm_mul_ps(broadcastAvx2<0>(l1), int16x3Avx2(r.correction[0][1]));
+            // Low half: the values at t = 0 times l0; high half: at t = 1/2 times l1.
+            const __m256 l01 = _mm256_set_m128(l1, l0);
+            __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
             __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
-            e0 = _mm_fmadd_ps(broadcastAvx2<1>(l0), int16x3Avx2(r.correction[1][0]), e0);
-            e1 = _mm_fmadd_ps(broadcastAvx2<1>(l1), int16x3Avx2(r.correction[1][1]), e1);
+            e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
             e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
-            e0 = _mm_fmadd_ps(broadcastAvx2<2>(l0), int16x3Avx2(r.correction[2][0]), e0);
-            e1 = _mm_fmadd_ps(broadcastAvx2<2>(l1), int16x3Avx2(r.correction[2][1]), e1);
+            e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
             e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
-            n = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), _mm_add_ps(e0, _mm_add_ps(e1, e2)), n);
+            const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
+            n = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, n);
         }
     }
-    return finishAvx2(n, r.clamped(), *s, face);
+    return finishCubicAvx2(n, r.clamped(), s, face);
+}
+
+BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
+                                          glm::vec2 uv) noexcept {
+    assert(face < s->faceCount);
+    return cubicAvx2(static_cast<const CubicFace*>(records)[face], *s, face, uv);
+}
+
+// The batch: cubicAvx2 inlined into the loop (no call per hit), each record's two cache lines
+// prefetched ahead for scattered hits (the kernel is long enough that the processor cannot run
+// far enough ahead to overlap the misses by itself).
+BSNORMAL_TARGET void cubicManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const CubicFace* records = s.cubic.data();
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        if (i + kCubicPrefetchDistance < hits.size()) {
+            const char* ahead = reinterpret_cast<const char*>(records + hits[i + kCubicPrefetchDistance].face);
+            _mm_prefetch(ahead, _MM_HINT_T0);
+            _mm_prefetch(ahead + 64, _MM_HINT_T0);
+        }
+        out[i] = cubicAvx2(records[hits[i].face], s, hits[i].face, hits[i].barycentric);
+    }
 }
 
 // How far ahead evaluateMany prefetches the records of scattered hits.
@@ -255,11 +301,6 @@ BSNORMAL_TARGET inline __m256 cornerWeightsPair(glm::vec2 first, glm::vec2 secon
                                                            _mm_cvtsi64_si128(std::bit_cast<long long>(first))));
     const __m256 a = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), bc), _mm256_movehdup_ps(bc));  // lane 0
     return _mm256_blend_ps(_mm256_permute_ps(bc, _MM_SHUFFLE(3, 1, 0, 3)), a, 0x11);
-}
-
-template <int lane>
-BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
-    return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
 }
 
 BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
@@ -370,6 +411,7 @@ void evaluateMany(const FieldStorage& s, std::span<const Hit> hits, std::span<gl
                                           : bsplineManyAvx2<true>(s, hits, normals.data());
         if (s.method == Method::PN) return pnManyAvx2(s, hits, normals.data());
         if (s.method == Method::Phong) return phongManyAvx2(s, hits, normals.data());
+        if (s.method == Method::Cubic) return cubicManyAvx2(s, hits, normals.data());
     }
 #endif
     if (s.method == Method::Cubic) {
