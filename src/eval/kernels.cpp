@@ -223,11 +223,12 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
         const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
         const float sum = a2[0] + a2[1] + a2[2];
         if (sum > 0.0f) {
-            // One division for t_k = x_{k+1} / (x_k + x_{k+1}) (lanes 0-2) and 1 / sum (lane 3).
+            // Two divisions: t_k = x_{k+1} / (x_k + x_{k+1}) need not wait for the sum, whose
+            // reciprocal takes the other (the kernel's longest dependency chain runs through here).
             const __m128 along = _mm_add_ps(x, next);
-            const __m128 quotients = _mm_div_ps(_mm_blend_ps(next, _mm_set1_ps(1.0f), 0x8),
-                                                _mm_blend_ps(along, _mm_set1_ps(sum), 0x8));
-            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<3>(quotients));
+            const __m128 quotients = _mm_div_ps(next, along);  // lane 3: 0 / 0, unused
+            const __m128 inverseSum = _mm_div_ss(_mm_set_ss(1.0f), _mm_set_ss(sum));
+            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<0>(inverseSum));
             // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
             const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
             const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
