@@ -258,21 +258,6 @@ BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorag
     return cubicAvx2(static_cast<const CubicFace*>(records)[face], *s, face, uv);
 }
 
-// The batch: cubicAvx2 inlined into the loop (no call per hit), each record's two cache lines
-// prefetched ahead for scattered hits (the kernel is long enough that the processor cannot run
-// far enough ahead to overlap the misses by itself).
-BSNORMAL_TARGET void cubicManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
-    const CubicFace* records = s.cubic.data();
-    for (std::size_t i = 0; i < hits.size(); ++i) {
-        if (i + kCubicPrefetchDistance < hits.size()) {
-            const char* ahead = reinterpret_cast<const char*>(records + hits[i + kCubicPrefetchDistance].face);
-            _mm_prefetch(ahead, _MM_HINT_T0);
-            _mm_prefetch(ahead + 64, _MM_HINT_T0);
-        }
-        out[i] = cubicAvx2(records[hits[i].face], s, hits[i].face, hits[i].barycentric);
-    }
-}
-
 // How far ahead evaluateMany prefetches the records of scattered hits.
 constexpr std::size_t kPrefetchDistance = 8;
 
@@ -307,6 +292,101 @@ BSNORMAL_TARGET inline __m256 cornerWeightsPair(glm::vec2 first, glm::vec2 secon
 BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
     out[0] = toVec3(_mm256_castps256_ps128(v));
     out[1] = toVec3(_mm256_extractf128_ps(v, 1));
+}
+
+// cubicAvx2 for two hits at once, one per 128-bit half: the same operations per lane, hence the
+// same bits, with the weights, the correction's coefficients and the normalization shared by two
+// hits. Where the two sums of a pair stay apart they are two registers here (offsets and
+// offsetsFar; e0, e1 and e2), as in the 128-bit form's halves. Pairs with a face on the clamping
+// path, without a correction, or with a correction whose weights vanish take cubicAvx2 per hit.
+BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q, const FieldStorage& s, glm::vec2 uv,
+                                          glm::vec2 uw, glm::vec3* out) noexcept {
+    if (((r.flags | q.flags) & kClampFlag) || !r.corrected() || !q.corrected()) return false;
+    const __m256 x = cornerWeightsPair(uv, uw);
+    const __m256 next = _mm256_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m256 products = _mm256_mul_ps(x, next);
+    const __m256 a2 = _mm256_mul_ps(products, products);
+    // a2[0] + a2[1] + a2[2] in lane 0 of each half, in that order.
+    const __m256 sum = broadcastPair<0>(
+        _mm256_add_ps(_mm256_add_ps(a2, broadcastPair<1>(a2)), broadcastPair<2>(a2)));
+    if (_mm256_movemask_ps(_mm256_cmp_ps(sum, _mm256_setzero_ps(), _CMP_GT_OQ)) != 0xff) return false;
+    const __m256 previous = _mm256_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
+    const float abcR = uv.x * uv.y * (1.0f - uv.x - uv.y);
+    const float abcQ = uw.x * uw.y * (1.0f - uw.x - uw.y);
+    constexpr float kStepPerUnit = float((kCubicAdaptiveStep - kCubicCentreStep) / kUint8Max);
+    const float stepR = float(kCubicCentreStep) + float(r.centre) * kStepPerUnit;
+    const float stepQ = float(kCubicCentreStep) + float(q.centre) * kStepPerUnit;
+    const __m256 atCorner = _mm256_set_m128(_mm_set1_ps(abcQ * (8.0f - 18.0f * stepQ)), _mm_set1_ps(abcR * (8.0f - 18.0f * stepR)));
+    const __m256 atEdge = _mm256_set_m128(_mm_set1_ps(abcQ * (9.0f * stepQ - 3.0f)), _mm_set1_ps(abcR * (9.0f * stepR - 3.0f)));
+    const __m256 three = _mm256_set1_ps(3.0f);
+    const __m256 xx = _mm256_mul_ps(x, x);
+    const __m256 near = _mm256_fmadd_ps(_mm256_mul_ps(three, xx), next, atEdge);
+    const __m256 far = _mm256_fmadd_ps(_mm256_mul_ps(three, x), _mm256_mul_ps(next, next), atEdge);
+    const __m256 farBefore = _mm256_permute_ps(far, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m256 corner = _mm256_add_ps(_mm256_fmadd_ps(xx, x, atCorner), _mm256_add_ps(near, farBefore));
+    __m256 n0, n1, n2;
+    loadRecordNormalsPair(r.normal, q.normal, n0, n1, n2);
+    __m256 normals = _mm256_mul_ps(broadcastPair<0>(corner), n0);
+    normals = _mm256_fmadd_ps(broadcastPair<1>(corner), n1, normals);
+    normals = _mm256_fmadd_ps(broadcastPair<2>(corner), n2, normals);
+    __m256 offsets = _mm256_mul_ps(broadcastPair<0>(near), int16x3Pair(r.edge[0][0], q.edge[0][0]));
+    __m256 offsetsFar = _mm256_mul_ps(broadcastPair<0>(far), int16x3Pair(r.edge[0][1], q.edge[0][1]));
+    offsets = _mm256_fmadd_ps(broadcastPair<1>(near), int16x3Pair(r.edge[1][0], q.edge[1][0]), offsets);
+    offsetsFar = _mm256_fmadd_ps(broadcastPair<1>(far), int16x3Pair(r.edge[1][1], q.edge[1][1]), offsetsFar);
+    offsets = _mm256_fmadd_ps(broadcastPair<2>(near), int16x3Pair(r.edge[2][0], q.edge[2][0]), offsets);
+    offsetsFar = _mm256_fmadd_ps(broadcastPair<2>(far), int16x3Pair(r.edge[2][1], q.edge[2][1]), offsetsFar);
+    __m256 n = _mm256_fmadd_ps(_mm256_set1_ps(s.edgeScale), _mm256_add_ps(offsets, offsetsFar), normals);
+    const __m256 along = _mm256_add_ps(x, next);
+    const __m256 quotients = _mm256_div_ps(next, along);
+    const __m256 weight = _mm256_mul_ps(_mm256_mul_ps(a2, previous), _mm256_div_ps(_mm256_set1_ps(1.0f), sum));
+    const __m256 t = _mm256_blendv_ps(_mm256_set1_ps(0.5f), quotients, _mm256_cmp_ps(along, _mm256_setzero_ps(), _CMP_GT_OQ));
+    const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
+    const __m256 rest = _mm256_sub_ps(one, t);
+    const __m256 l0 = _mm256_mul_ps(weight, _mm256_mul_ps(rest, _mm256_fnmadd_ps(two, t, one)));
+    const __m256 l1 = _mm256_mul_ps(weight, _mm256_mul_ps(_mm256_set1_ps(4.0f), _mm256_mul_ps(t, rest)));
+    const __m256 l2 = _mm256_mul_ps(weight, _mm256_mul_ps(t, _mm256_fmsub_ps(two, t, one)));
+    __m256 e0 = _mm256_mul_ps(broadcastPair<0>(l0), int16x3Pair(r.correction[0][0], q.correction[0][0]));
+    __m256 e1 = _mm256_mul_ps(broadcastPair<0>(l1), int16x3Pair(r.correction[0][1], q.correction[0][1]));
+    __m256 e2 = _mm256_mul_ps(broadcastPair<0>(l2), int16x3Pair(r.correction[0][2], q.correction[0][2]));
+    e0 = _mm256_fmadd_ps(broadcastPair<1>(l0), int16x3Pair(r.correction[1][0], q.correction[1][0]), e0);
+    e1 = _mm256_fmadd_ps(broadcastPair<1>(l1), int16x3Pair(r.correction[1][1], q.correction[1][1]), e1);
+    e2 = _mm256_fmadd_ps(broadcastPair<1>(l2), int16x3Pair(r.correction[1][2], q.correction[1][2]), e2);
+    e0 = _mm256_fmadd_ps(broadcastPair<2>(l0), int16x3Pair(r.correction[2][0], q.correction[2][0]), e0);
+    e1 = _mm256_fmadd_ps(broadcastPair<2>(l1), int16x3Pair(r.correction[2][1], q.correction[2][1]), e1);
+    e2 = _mm256_fmadd_ps(broadcastPair<2>(l2), int16x3Pair(r.correction[2][2], q.correction[2][2]), e2);
+    const __m256 scale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
+    n = _mm256_fmadd_ps(scale, _mm256_add_ps(e0, _mm256_add_ps(e1, e2)), n);
+    // finishCubicAvx2's normalization per half.
+    const __m256 sq = _mm256_mul_ps(n, n);
+    const __m256 length = broadcastPair<0>(_mm256_add_ps(_mm256_add_ps(sq, broadcastPair<1>(sq)), broadcastPair<2>(sq)));
+    storePair(_mm256_div_ps(n, _mm256_sqrt_ps(length)), out);
+    return true;
+}
+
+// The batch: two hits at a time (cubicPairAvx2), each record's two cache lines prefetched ahead
+// for scattered hits (the kernel is long enough that the processor cannot run far enough ahead
+// to overlap the misses by itself).
+BSNORMAL_TARGET void cubicManyAvx2(const FieldStorage& s, std::span<const Hit> hits, glm::vec3* out) noexcept {
+    const CubicFace* records = s.cubic.data();
+    auto prefetch = [&](std::size_t j) {
+        const char* ahead = reinterpret_cast<const char*>(records + hits[j].face);
+        _mm_prefetch(ahead, _MM_HINT_T0);
+        _mm_prefetch(ahead + 64, _MM_HINT_T0);
+    };
+    std::size_t i = 0;
+    for (; i + 1 < hits.size(); i += 2) {
+        if (i + kCubicPrefetchDistance + 1 < hits.size()) {
+            prefetch(i + kCubicPrefetchDistance);
+            prefetch(i + kCubicPrefetchDistance + 1);
+        }
+        const CubicFace& r = records[hits[i].face];
+        const CubicFace& q = records[hits[i + 1].face];
+        if (cubicPairAvx2(r, q, s, hits[i].barycentric, hits[i + 1].barycentric, out + i)) [[likely]]
+            continue;
+        out[i] = cubicAvx2(r, s, hits[i].face, hits[i].barycentric);
+        out[i + 1] = cubicAvx2(q, s, hits[i + 1].face, hits[i + 1].barycentric);
+    }
+    if (i < hits.size()) out[i] = cubicAvx2(records[hits[i].face], s, hits[i].face, hits[i].barycentric);
 }
 
 // bsplineKernelAvx2 for two hits at once, one per 128-bit half: the same operations per lane,
