@@ -38,8 +38,7 @@ def load(path):
 
 
 def main():
-    runs, default = load(sys.argv[1])
-    D = default
+    runs, D = load(sys.argv[1])  # D: the default method, whose targets these are
     machine = Path(sys.argv[2]).read_text().strip()
     results = Path(sys.argv[3]).read_text()
     out = Path(sys.argv[4])

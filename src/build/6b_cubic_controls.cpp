@@ -15,7 +15,6 @@
 #include <cstring>
 #include <numbers>
 #include <numeric>
-#include <optional>
 
 namespace bsnormal::detail {
 namespace {
@@ -150,8 +149,11 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             std::uint32_t h[2], count = 0;
-            for (const std::uint32_t half : topology.halfEdgesOf(e))
-                if (!geometry.degenerate(half / 3) && count++ < 2) h[count - 1] = half;
+            for (const std::uint32_t half : topology.halfEdgesOf(e)) {
+                if (geometry.degenerate(half / 3)) continue;
+                if (count < 2) h[count] = half;
+                ++count;
+            }
             if (count != 2) continue;
             const std::uint32_t a = h[0], b = h[1];
             if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
@@ -171,12 +173,13 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     };
     Buffer<glm::dvec3> pnStep(2 * cornerCount);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c)
+        for (std::size_t c = begin; c < end; ++c) {
+            const glm::dvec3 n = normal(c);
             for (int side = 0; side < 2; ++side) {
                 const std::size_t j = neighbour(c, side);
-                pnStep[2 * c + std::size_t(side)] =
-                    2.0 * (pnMidEdgeNormal(position(c), normal(c), position(j), normal(j)) - normal(c));
+                pnStep[2 * c + std::size_t(side)] = 2.0 * (pnMidEdgeNormal(position(c), n, position(j), normal(j)) - n);
             }
+        }
     });
 
     // The symmetric Jacobian fit (docs/method.md, "The cubic method"): per group, the symmetric
@@ -195,9 +198,9 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         Buffer<glm::dmat3> A(groups, glm::dmat3(0.0));
         Buffer<glm::dvec3> B(groups, glm::dvec3(0.0));
         Buffer<double> total(groups, 0.0);
-        for (std::size_t c = 0; c < cornerCount; ++c)
+        for (std::size_t c = 0; c < cornerCount; ++c) {
+            if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
             for (int side = 0; side < 2; ++side) {
-                if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
                 const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                 const double ee = glm::dot(e, e);
                 if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
@@ -211,6 +214,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 A[g] += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
                 B[g] += weight * (y1 * r1 + y2 * r2);
             }
+        }
         forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t g = begin; g < end; ++g) {
                 if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
@@ -230,9 +234,9 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     {
         Buffer<double> rowSquare(2 * cornerCount, -1.0);
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t c = begin; c < end; ++c)
+            for (std::size_t c = begin; c < end; ++c) {
+                if (geometry.degenerate(c / 3)) continue;  // as in the fit
                 for (int side = 0; side < 2; ++side) {
-                    if (geometry.degenerate(c / 3)) continue;  // as in the fit
                     const glm::dvec3 e = position(neighbour(c, side)) - position(c);
                     const double ee = glm::dot(e, e);
                     if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
@@ -242,6 +246,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                     const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
                     if (std::isfinite(rho)) rowSquare[2 * c + std::size_t(side)] = rho * rho;
                 }
+            }
         });
         Buffer<double> squares(groups, 0.0);
         Buffer<std::uint32_t> rows(groups, 0);
@@ -363,8 +368,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             if (geometry.degenerate(f)) continue;
             glm::dvec3 pf[3];
             for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
-            std::optional<Cubic> F;
-            WeightGradients gradientsF{};
+            const Cubic F = cubicOf(f);
+            const WeightGradients gradientsF = weightGradients(pf, geometry.normal[f]);
             for (int k = 0; k < 3; ++k) {
                 const std::size_t c = 3 * f + std::size_t(k), cg = joined[c];
                 if (cg == kNone || cg < c) continue;
@@ -378,10 +383,6 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
                 const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], pf[k1] - pf[k]));
                 const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
-                if (!F) {
-                    F = cubicOf(f);
-                    gradientsF = weightGradients(pf, geometry.normal[f]);
-                }
                 const Cubic G = cubicOf(g);
                 const WeightGradients gradientsG = weightGradients(pg, geometry.normal[g]);
                 glm::dvec3 df[3], dg[3];  // at t = ts[s] along f's direction of the edge
@@ -391,7 +392,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                     wf[k1] = ts[s];
                     wg[kg] = ts[s];
                     wg[kg1] = 1.0 - ts[s];
-                    df[s] = directional(*F, gradientsF, wf, uf);
+                    df[s] = directional(F, gradientsF, wf, uf);
                     dg[s] = directional(G, gradientsG, wg, ug);
                 }
                 glm::dvec3 v[3];
