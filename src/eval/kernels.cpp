@@ -167,28 +167,38 @@ BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
 }
 
 // finishAvx2's normalization with the squared length summed as _mm_dp_ps(n, n, 0x7f) sums it,
-// ((x x + y y) + z z), hence the same bits, in fewer operations than a dot-product instruction.
+// ((x x + y y) + z z), in fewer operations than a dot-product instruction.
+BSNORMAL_TARGET inline __m128 squaredLengthAvx2(__m128 n) {
+    const __m128 sq = _mm_mul_ps(n, n);
+    return _mm_broadcastss_ps(_mm_add_ss(_mm_add_ss(sq, _mm_movehdup_ps(sq)), _mm_movehl_ps(sq, sq)));
+}
+
+// n / |n| by the approximate reciprocal square root and one Newton step, y (3 - L y^2) / 2: about
+// 10 cycles after rsqrtps instead of a square root and a division (about 25 on the machines
+// measured), the kernel's last link. Only the length moves (within 1e-6 of 1), never the direction;
+// rsqrtps differs between processor makers, so its bits are those of this processor, the same for
+// evaluateNormal and evaluateNormals. L must be a normal float (see kCubicScaledLeast).
+BSNORMAL_TARGET inline __m128 unitAvx2(__m128 n, __m128 lengthSquared) {
+    const __m128 y = _mm_rsqrt_ps(lengthSquared);
+    const __m128 step = _mm_fnmadd_ps(_mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0.5f), lengthSquared), y), y, _mm_set1_ps(1.5f));
+    return _mm_mul_ps(_mm_mul_ps(n, y), step);
+}
+
 BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const FieldStorage& s, std::uint32_t face) noexcept {
     if (clamped) [[unlikely]] {
         const glm::vec3 v = toVec3(n);
         return clampedAvx2(v.x, v.y, v.z, s, face);
     }
-    const __m128 sq = _mm_mul_ps(n, n);
-    const __m128 sum = _mm_add_ss(_mm_add_ss(sq, _mm_movehdup_ps(sq)), _mm_movehl_ps(sq, sq));
-    return toVec3(_mm_div_ps(n, _mm_sqrt_ps(_mm_broadcastss_ps(sum))));
+    return toVec3(unitAvx2(n, squaredLengthAvx2(n)));
 }
 
-// Cubic with AVX2 + FMA: cubicBlendScalar's arithmetic with the three corners, edges and
-// correction terms in the lanes of one register each, so that the weights take a few vector
-// operations instead of scalar loops. The two sums over each edge's controls (near, far) and two
-// of the three over the correction's values (t = 0, 1/2) run in the halves of one 256-bit
-// register: the same operations per lane as one 128-bit register each, in half the instructions.
-BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
-                                           glm::vec2 uv) noexcept {
-    // x = (a, b, c, 0); edge k runs from corner k to `next` (k + 1), `previous` is corner k + 2.
-    const __m128 x = cornerWeightsAvx2(uv);
-    const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
+// The scaled correction's form is taken where its scale M (below) is at least this: M^2 |N|^2 is
+// then far from float's underflow, so that the normalization sees a normal float. M is below it
+// only within about 1e-3 of a corner (M ~ eps^4 there), where the divided form runs.
+constexpr float kCubicScaledLeast = 0x1p-40f;
+
+// The cubic part N of cubicBlendScalar (the Bezier triangle with the centre folded in).
+BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, glm::vec2 uv) {
     const float abc = uv.x * uv.y * (1.0f - uv.x - uv.y);
     // The centre step, from kCubicCentreStep at centre 0 to kCubicAdaptiveStep at 255, by a
     // multiply-add instead of cubicBlendScalar's division (a long latency at the head of the kernel).
@@ -215,41 +225,96 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     offsets = _mm256_fmadd_ps(broadcastPair<1>(nearFar), int16x3x2Avx2(r.edge[1][0]), offsets);
     offsets = _mm256_fmadd_ps(broadcastPair<2>(nearFar), int16x3x2Avx2(r.edge[2][0]), offsets);
     const __m128 offsetSum = _mm_add_ps(_mm256_castps256_ps128(offsets), _mm256_extractf128_ps(offsets, 1));
-    __m128 n = _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), offsetSum, normals);
-    if (r.corrected()) {
-        // E = sum_k omega_k lambda_k V_k(t_k) as in cubicBlendScalar: omega_k = a_k^2 / sum a_j^2
-        // with a_k = x_k x_{k+1}, lambda_k = x_{k+2}, t_k = x_{k+1} / (x_k + x_{k+1}).
-        const __m128 products = _mm_mul_ps(x, next);
-        const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
-        const float sum = a2[0] + a2[1] + a2[2];
-        if (sum > 0.0f) {
-            // Two divisions: t_k = x_{k+1} / (x_k + x_{k+1}) need not wait for the sum, whose
-            // reciprocal takes the other (the kernel's longest dependency chain runs through here).
-            const __m128 along = _mm_add_ps(x, next);
-            const __m128 quotients = _mm_div_ps(next, along);  // lane 3: 0 / 0, unused
-            const __m128 inverseSum = _mm_div_ss(_mm_set_ss(1.0f), _mm_set_ss(sum));
-            const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<0>(inverseSum));
-            // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
-            const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
-            const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
-            const __m128 rest = _mm_sub_ps(one, t);
-            // The quadratic Lagrange weights at t = 0, 1/2, 1, times omega lambda.
-            const __m128 l0 = _mm_mul_ps(weight, _mm_mul_ps(rest, _mm_fnmadd_ps(two, t, one)));
-            const __m128 l1 = _mm_mul_ps(weight, _mm_mul_ps(_mm_set1_ps(4.0f), _mm_mul_ps(t, rest)));
-            const __m128 l2 = _mm_mul_ps(weight, _mm_mul_ps(t, _mm_fmsub_ps(two, t, one)));
-            // Low half: the values at t = 0 times l0; high half: at t = 1/2 times l1.
-            const __m256 l01 = _mm256_set_m128(l1, l0);
-            __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
-            __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
-            e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
-            e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
-            e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
-            e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
-            const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
-            n = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, n);
-        }
-    }
-    return finishCubicAvx2(n, r.clamped(), s, face);
+    return _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), offsetSum, normals);
+}
+
+// N plus cubicBlendScalar's correction as it writes it, with its divisions (dividedCubicAvx2).
+BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n, __m128 x, __m128 next) noexcept {
+    const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m128 products = _mm_mul_ps(x, next);
+    const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
+    const float sum = a2[0] + a2[1] + a2[2];
+    if (!(sum > 0.0f)) return n;
+    const __m128 along = _mm_add_ps(x, next);
+    const __m128 quotients = _mm_div_ps(next, along);  // lane 3: 0 / 0, unused
+    const __m128 inverseSum = _mm_div_ss(_mm_set_ss(1.0f), _mm_set_ss(sum));
+    const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<0>(inverseSum));
+    // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
+    const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
+    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
+    const __m128 rest = _mm_sub_ps(one, t);
+    // The quadratic Lagrange weights at t = 0, 1/2, 1, times omega lambda.
+    const __m128 l0 = _mm_mul_ps(weight, _mm_mul_ps(rest, _mm_fnmadd_ps(two, t, one)));
+    const __m128 l1 = _mm_mul_ps(weight, _mm_mul_ps(_mm_set1_ps(4.0f), _mm_mul_ps(t, rest)));
+    const __m128 l2 = _mm_mul_ps(weight, _mm_mul_ps(t, _mm_fmsub_ps(two, t, one)));
+    const __m256 l01 = _mm256_set_m128(l1, l0);
+    __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
+    __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
+    e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
+    e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
+    e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
+    e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
+    const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
+    return _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, n);
+}
+
+// The kernel with cubicBlendScalar's correction as it writes it, with its divisions: t_k =
+// x_{k+1} / (x_k + x_{k+1}) and 1 / sum of a_j^2. For the points the scaled form leaves (near the
+// corners) and the faces on the clamping path, whose rule needs the blend at its own scale. Out of
+// line, and called last, so that the fast path needs no stack frame.
+[[gnu::noinline, gnu::cold]] BSNORMAL_TARGET glm::vec3 dividedCubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
+                                                                       glm::vec2 uv) noexcept {
+    const __m128 x = cornerWeightsAvx2(uv);
+    const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
+    return finishCubicAvx2(r.corrected() ? dividedCorrectionAvx2(r, n, x, next) : n, r.clamped(), s, face);
+}
+
+// Cubic with AVX2 + FMA: cubicBlendScalar's arithmetic with the three corners, edges and
+// correction terms in the lanes of one register each, so that the weights take a few vector
+// operations instead of scalar loops. The two sums over each edge's controls (near, far) and two
+// of the three over the correction's values (t = 0, 1/2) run in the halves of one 256-bit
+// register: the same operations per lane as one 128-bit register each, in half the instructions.
+//
+// The correction without divisions (docs/method.md, "Evaluation"): with s_k = x_k + x_{k+1}, the
+// Lagrange weights at t_k are x_k (x_k - x_{k+1}) / s_k^2, 4 x_k x_{k+1} / s_k^2 and
+// x_{k+1} (x_{k+1} - x_k) / s_k^2, so the blend times M = (sum of a_j^2) s_0^2 s_1^2 s_2^2 is
+// M N + sum_k a_k^2 lambda_k s_{k+1}^2 s_{k+2}^2 (those three terms' numerators), the same
+// direction, which the normalization keeps and the scale it drops. The divisions were the head of
+// the kernel's longest dependency chain.
+BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
+                                           glm::vec2 uv) noexcept {
+    // x = (a, b, c, 0); edge k runs from corner k to `next` (k + 1), `previous` is corner k + 2.
+    const __m128 x = cornerWeightsAvx2(uv);
+    const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m128 products = _mm_mul_ps(x, next);
+    const __m128 a2 = _mm_mul_ps(products, products);  // lane 3: 0
+    // sum = (a2_0 + a2_1) + a2_2 and M = sum (s2_0 (s2_1 s2_2)) in lane 0, as cubicPairAvx2 has them.
+    const __m128 sum = _mm_add_ps(_mm_add_ps(a2, broadcastAvx2<1>(a2)), broadcastAvx2<2>(a2));
+    const __m128 along = _mm_add_ps(x, next);
+    const __m128 s2 = _mm_mul_ps(along, along);
+    const __m128 others = _mm_mul_ps(_mm_permute_ps(s2, _MM_SHUFFLE(3, 0, 2, 1)), _mm_permute_ps(s2, _MM_SHUFFLE(3, 1, 0, 2)));
+    const __m128 scale = broadcastAvx2<0>(_mm_mul_ps(_mm_mul_ps(s2, others), sum));
+    if (r.clamped() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
+        return dividedCubicAvx2(r, s, face, uv);
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
+    const __m128 c = _mm_mul_ps(_mm_mul_ps(a2, previous), others);
+    const __m128 difference = _mm_sub_ps(x, next);
+    const __m128 l0 = _mm_mul_ps(c, _mm_mul_ps(x, difference));
+    const __m128 l1 = _mm_mul_ps(c, _mm_mul_ps(_mm_set1_ps(4.0f), products));
+    const __m128 l2 = _mm_mul_ps(c, _mm_mul_ps(next, _mm_sub_ps(next, x)));
+    // Low half: the values at t = 0 times l0; high half: at t = 1/2 times l1.
+    const __m256 l01 = _mm256_set_m128(l1, l0);
+    __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
+    __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
+    e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
+    e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
+    e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
+    e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
+    const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
+    const __m128 scaled = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, _mm_mul_ps(scale, n));
+    return toVec3(unitAvx2(scaled, squaredLengthAvx2(scaled)));
 }
 
 BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
@@ -298,18 +363,20 @@ BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
 // same bits, with the weights, the correction's coefficients and the normalization shared by two
 // hits. Where the two sums of a pair stay apart they are two registers here (offsets and
 // offsetsFar; e0, e1 and e2), as in the 128-bit form's halves. Pairs with a face on the clamping
-// path, without a correction, or with a correction whose weights vanish take cubicAvx2 per hit.
+// path, or a hit whose correction's scale is below kCubicScaledLeast, take cubicAvx2 per hit.
 BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q, const FieldStorage& s, glm::vec2 uv,
                                           glm::vec2 uw, glm::vec3* out) noexcept {
-    if (((r.flags | q.flags) & kClampFlag) || !r.corrected() || !q.corrected()) return false;
+    if ((r.flags | q.flags) & kClampFlag) return false;
     const __m256 x = cornerWeightsPair(uv, uw);
     const __m256 next = _mm256_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
     const __m256 products = _mm256_mul_ps(x, next);
     const __m256 a2 = _mm256_mul_ps(products, products);
-    // a2[0] + a2[1] + a2[2] in lane 0 of each half, in that order.
-    const __m256 sum = broadcastPair<0>(
-        _mm256_add_ps(_mm256_add_ps(a2, broadcastPair<1>(a2)), broadcastPair<2>(a2)));
-    if (_mm256_movemask_ps(_mm256_cmp_ps(sum, _mm256_setzero_ps(), _CMP_GT_OQ)) != 0xff) return false;
+    const __m256 sum = _mm256_add_ps(_mm256_add_ps(a2, broadcastPair<1>(a2)), broadcastPair<2>(a2));
+    const __m256 along = _mm256_add_ps(x, next);
+    const __m256 s2 = _mm256_mul_ps(along, along);
+    const __m256 others = _mm256_mul_ps(_mm256_permute_ps(s2, _MM_SHUFFLE(3, 0, 2, 1)), _mm256_permute_ps(s2, _MM_SHUFFLE(3, 1, 0, 2)));
+    const __m256 scale = broadcastPair<0>(_mm256_mul_ps(_mm256_mul_ps(s2, others), sum));
+    if (_mm256_movemask_ps(_mm256_cmp_ps(scale, _mm256_set1_ps(kCubicScaledLeast), _CMP_GE_OQ)) != 0xff) return false;
     const __m256 previous = _mm256_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
     const float abcR = uv.x * uv.y * (1.0f - uv.x - uv.y);
     const float abcQ = uw.x * uw.y * (1.0f - uw.x - uw.y);
@@ -335,16 +402,13 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     offsetsFar = _mm256_fmadd_ps(broadcastPair<1>(far), int16x3Pair(r.edge[1][1], q.edge[1][1]), offsetsFar);
     offsets = _mm256_fmadd_ps(broadcastPair<2>(near), int16x3Pair(r.edge[2][0], q.edge[2][0]), offsets);
     offsetsFar = _mm256_fmadd_ps(broadcastPair<2>(far), int16x3Pair(r.edge[2][1], q.edge[2][1]), offsetsFar);
-    __m256 n = _mm256_fmadd_ps(_mm256_set1_ps(s.edgeScale), _mm256_add_ps(offsets, offsetsFar), normals);
-    const __m256 along = _mm256_add_ps(x, next);
-    const __m256 quotients = _mm256_div_ps(next, along);
-    const __m256 weight = _mm256_mul_ps(_mm256_mul_ps(a2, previous), _mm256_div_ps(_mm256_set1_ps(1.0f), sum));
-    const __m256 t = _mm256_blendv_ps(_mm256_set1_ps(0.5f), quotients, _mm256_cmp_ps(along, _mm256_setzero_ps(), _CMP_GT_OQ));
-    const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
-    const __m256 rest = _mm256_sub_ps(one, t);
-    const __m256 l0 = _mm256_mul_ps(weight, _mm256_mul_ps(rest, _mm256_fnmadd_ps(two, t, one)));
-    const __m256 l1 = _mm256_mul_ps(weight, _mm256_mul_ps(_mm256_set1_ps(4.0f), _mm256_mul_ps(t, rest)));
-    const __m256 l2 = _mm256_mul_ps(weight, _mm256_mul_ps(t, _mm256_fmsub_ps(two, t, one)));
+    const __m256 n = _mm256_fmadd_ps(_mm256_set1_ps(s.edgeScale), _mm256_add_ps(offsets, offsetsFar), normals);
+    // cubicAvx2's scaled correction.
+    const __m256 c = _mm256_mul_ps(_mm256_mul_ps(a2, previous), others);
+    const __m256 difference = _mm256_sub_ps(x, next);
+    const __m256 l0 = _mm256_mul_ps(c, _mm256_mul_ps(x, difference));
+    const __m256 l1 = _mm256_mul_ps(c, _mm256_mul_ps(_mm256_set1_ps(4.0f), products));
+    const __m256 l2 = _mm256_mul_ps(c, _mm256_mul_ps(next, _mm256_sub_ps(next, x)));
     __m256 e0 = _mm256_mul_ps(broadcastPair<0>(l0), int16x3Pair(r.correction[0][0], q.correction[0][0]));
     __m256 e1 = _mm256_mul_ps(broadcastPair<0>(l1), int16x3Pair(r.correction[0][1], q.correction[0][1]));
     __m256 e2 = _mm256_mul_ps(broadcastPair<0>(l2), int16x3Pair(r.correction[0][2], q.correction[0][2]));
@@ -354,12 +418,14 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     e0 = _mm256_fmadd_ps(broadcastPair<2>(l0), int16x3Pair(r.correction[2][0], q.correction[2][0]), e0);
     e1 = _mm256_fmadd_ps(broadcastPair<2>(l1), int16x3Pair(r.correction[2][1], q.correction[2][1]), e1);
     e2 = _mm256_fmadd_ps(broadcastPair<2>(l2), int16x3Pair(r.correction[2][2], q.correction[2][2]), e2);
-    const __m256 scale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
-    n = _mm256_fmadd_ps(scale, _mm256_add_ps(e0, _mm256_add_ps(e1, e2)), n);
-    // finishCubicAvx2's normalization per half.
-    const __m256 sq = _mm256_mul_ps(n, n);
+    const __m256 correctionScale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
+    const __m256 scaled = _mm256_fmadd_ps(correctionScale, _mm256_add_ps(e0, _mm256_add_ps(e1, e2)), _mm256_mul_ps(scale, n));
+    // unitAvx2 per half.
+    const __m256 sq = _mm256_mul_ps(scaled, scaled);
     const __m256 length = broadcastPair<0>(_mm256_add_ps(_mm256_add_ps(sq, broadcastPair<1>(sq)), broadcastPair<2>(sq)));
-    storePair(_mm256_div_ps(n, _mm256_sqrt_ps(length)), out);
+    const __m256 y = _mm256_rsqrt_ps(length);
+    const __m256 step = _mm256_fnmadd_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), length), y), y, _mm256_set1_ps(1.5f));
+    storePair(_mm256_mul_ps(_mm256_mul_ps(scaled, y), step), out);
     return true;
 }
 
