@@ -166,22 +166,35 @@ BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
     return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
 }
 
-// finishAvx2's normalization with the squared length summed as _mm_dp_ps(n, n, 0x7f) sums it,
-// ((x x + y y) + z z), in fewer operations than a dot-product instruction.
-BSNORMAL_TARGET inline __m128 squaredLengthAvx2(__m128 n) {
-    const __m128 sq = _mm_mul_ps(n, n);
-    return _mm_broadcastss_ps(_mm_add_ss(_mm_add_ss(sq, _mm_movehdup_ps(sq)), _mm_movehl_ps(sq, sq)));
+// Two consecutive int16 triples at p as eight floats: p[0..2] in lanes 0-2, p[3..5] in lanes
+// 3-5 (lanes 6, 7: p[6], p[7], finite and unused). The load reads p[0..7]: callers keep that in
+// the record. With the weights placed to match (tripleWeights) instead of the values moved to the
+// halves, a pair of triples takes a load, a widening and a conversion.
+BSNORMAL_TARGET inline __m256 int16x8Avx2(const std::int16_t* p) {
+    return _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))));
 }
 
-// n / |n| by the approximate reciprocal square root and one Newton step, y (3 - L y^2) / 2: about
-// 10 cycles after rsqrtps instead of a square root and a division (about 25 on the machines
-// measured), the kernel's last link. Only the length moves (within 1e-6 of 1), never the direction;
-// rsqrtps differs between processor makers, so its bits are those of this processor, the same for
-// evaluateNormal and evaluateNormals. L must be a normal float (see kCubicScaledLeast).
-BSNORMAL_TARGET inline __m128 unitAvx2(__m128 n, __m128 lengthSquared) {
-    const __m128 y = _mm_rsqrt_ps(lengthSquared);
-    const __m128 step = _mm_fnmadd_ps(_mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0.5f), lengthSquared), y), y, _mm_set1_ps(1.5f));
-    return _mm_mul_ps(_mm_mul_ps(n, y), step);
+// Lane k of each half of `pair` for int16x8Avx2's layout: the low half's in lanes 0-2, the high
+// half's in lanes 3-5 (6, 7: anything).
+template <int k>
+BSNORMAL_TARGET inline __m256 tripleWeights(__m256 pair) {
+    return _mm256_permutevar8x32_ps(pair, _mm256_setr_epi32(k, k, k, 4 + k, 4 + k, 4 + k, k, k));
+}
+
+// Lanes 0-2 of `sums` plus lanes 3-5, in lanes 0-2.
+BSNORMAL_TARGET inline __m128 tripleSum(__m256 sums) {
+    const __m256 high = _mm256_permutevar8x32_ps(sums, _mm256_setr_epi32(3, 4, 5, 6, 7, 7, 7, 7));
+    return _mm_add_ps(_mm256_castps256_ps128(sums), _mm256_castps256_ps128(high));
+}
+
+// finishAvx2's normalization with the squared length summed as _mm_dp_ps(n, n, 0x7f) sums it,
+// ((x x + y y) + z z), hence the same bits, in fewer operations than a dot-product instruction.
+// (rsqrtps and a Newton step, whose bits would differ between processor makers, measured no
+// faster here.)
+BSNORMAL_TARGET inline __m128 unitAvx2(__m128 n) {
+    const __m128 sq = _mm_mul_ps(n, n);
+    const __m128 sum = _mm_add_ss(_mm_add_ss(sq, _mm_movehdup_ps(sq)), _mm_movehl_ps(sq, sq));
+    return _mm_div_ps(n, _mm_sqrt_ps(_mm_broadcastss_ps(sum)));
 }
 
 BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const FieldStorage& s, std::uint32_t face) noexcept {
@@ -189,7 +202,7 @@ BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const F
         const glm::vec3 v = toVec3(n);
         return clampedAvx2(v.x, v.y, v.z, s, face);
     }
-    return toVec3(unitAvx2(n, squaredLengthAvx2(n)));
+    return toVec3(unitAvx2(n));
 }
 
 // The scaled correction's form is taken where its scale M (below) is at least this: M^2 |N|^2 is
@@ -221,11 +234,10 @@ BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStora
     normals = _mm_fmadd_ps(broadcastAvx2<2>(corner), n2, normals);
     // Low half: the controls next to corner k times near_k; high half: next to k + 1 times far_k.
     const __m256 nearFar = _mm256_set_m128(far, near);
-    __m256 offsets = _mm256_mul_ps(broadcastPair<0>(nearFar), int16x3x2Avx2(r.edge[0][0]));
-    offsets = _mm256_fmadd_ps(broadcastPair<1>(nearFar), int16x3x2Avx2(r.edge[1][0]), offsets);
-    offsets = _mm256_fmadd_ps(broadcastPair<2>(nearFar), int16x3x2Avx2(r.edge[2][0]), offsets);
-    const __m128 offsetSum = _mm_add_ps(_mm256_castps256_ps128(offsets), _mm256_extractf128_ps(offsets, 1));
-    return _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), offsetSum, normals);
+    __m256 offsets = _mm256_mul_ps(tripleWeights<0>(nearFar), int16x8Avx2(r.edge[0][0]));
+    offsets = _mm256_fmadd_ps(tripleWeights<1>(nearFar), int16x8Avx2(r.edge[1][0]), offsets);
+    offsets = _mm256_fmadd_ps(tripleWeights<2>(nearFar), int16x8Avx2(r.edge[2][0]), offsets);
+    return _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), tripleSum(offsets), normals);
 }
 
 // N plus cubicBlendScalar's correction as it writes it, with its divisions (dividedCubicAvx2).
@@ -299,22 +311,22 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     if (r.clamped() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
         return dividedCubicAvx2(r, s, face, uv);
     const __m128 n = cubicPartAvx2(r, s, x, next, uv);
-    const __m128 c = _mm_mul_ps(_mm_mul_ps(a2, previous), others);
+    // The correction's scale (a power of two) rides on lambda, off the longest chain.
+    const __m128 c = _mm_mul_ps(_mm_mul_ps(a2, _mm_mul_ps(previous, _mm_set1_ps(r.correctionScale()))), others);
     const __m128 difference = _mm_sub_ps(x, next);
     const __m128 l0 = _mm_mul_ps(c, _mm_mul_ps(x, difference));
     const __m128 l1 = _mm_mul_ps(c, _mm_mul_ps(_mm_set1_ps(4.0f), products));
     const __m128 l2 = _mm_mul_ps(c, _mm_mul_ps(next, _mm_sub_ps(next, x)));
-    // Low half: the values at t = 0 times l0; high half: at t = 1/2 times l1.
+    // Lanes 0-2: the values at t = 0 times l0; lanes 3-5: at t = 1/2 times l1.
     const __m256 l01 = _mm256_set_m128(l1, l0);
-    __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
+    __m256 e01 = _mm256_mul_ps(tripleWeights<0>(l01), int16x8Avx2(r.correction[0][0]));
     __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
-    e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
+    e01 = _mm256_fmadd_ps(tripleWeights<1>(l01), int16x8Avx2(r.correction[1][0]), e01);
     e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
-    e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
+    e01 = _mm256_fmadd_ps(tripleWeights<2>(l01), int16x8Avx2(r.correction[2][0]), e01);
     e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
-    const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
-    const __m128 scaled = _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, _mm_mul_ps(scale, n));
-    return toVec3(unitAvx2(scaled, squaredLengthAvx2(scaled)));
+    const __m128 scaled = _mm_add_ps(tripleSum(e01), _mm_add_ps(e2, _mm_mul_ps(scale, n)));
+    return toVec3(unitAvx2(scaled));
 }
 
 BSNORMAL_TARGET glm::vec3 cubicKernelAvx2(const void* records, const FieldStorage* s, std::uint32_t face,
@@ -404,7 +416,8 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     offsetsFar = _mm256_fmadd_ps(broadcastPair<2>(far), int16x3Pair(r.edge[2][1], q.edge[2][1]), offsetsFar);
     const __m256 n = _mm256_fmadd_ps(_mm256_set1_ps(s.edgeScale), _mm256_add_ps(offsets, offsetsFar), normals);
     // cubicAvx2's scaled correction.
-    const __m256 c = _mm256_mul_ps(_mm256_mul_ps(a2, previous), others);
+    const __m256 correctionScale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
+    const __m256 c = _mm256_mul_ps(_mm256_mul_ps(a2, _mm256_mul_ps(previous, correctionScale)), others);
     const __m256 difference = _mm256_sub_ps(x, next);
     const __m256 l0 = _mm256_mul_ps(c, _mm256_mul_ps(x, difference));
     const __m256 l1 = _mm256_mul_ps(c, _mm256_mul_ps(_mm256_set1_ps(4.0f), products));
@@ -418,14 +431,11 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     e0 = _mm256_fmadd_ps(broadcastPair<2>(l0), int16x3Pair(r.correction[2][0], q.correction[2][0]), e0);
     e1 = _mm256_fmadd_ps(broadcastPair<2>(l1), int16x3Pair(r.correction[2][1], q.correction[2][1]), e1);
     e2 = _mm256_fmadd_ps(broadcastPair<2>(l2), int16x3Pair(r.correction[2][2], q.correction[2][2]), e2);
-    const __m256 correctionScale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
-    const __m256 scaled = _mm256_fmadd_ps(correctionScale, _mm256_add_ps(e0, _mm256_add_ps(e1, e2)), _mm256_mul_ps(scale, n));
+    const __m256 scaled = _mm256_add_ps(_mm256_add_ps(e0, e1), _mm256_add_ps(e2, _mm256_mul_ps(scale, n)));
     // unitAvx2 per half.
     const __m256 sq = _mm256_mul_ps(scaled, scaled);
     const __m256 length = broadcastPair<0>(_mm256_add_ps(_mm256_add_ps(sq, broadcastPair<1>(sq)), broadcastPair<2>(sq)));
-    const __m256 y = _mm256_rsqrt_ps(length);
-    const __m256 step = _mm256_fnmadd_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), length), y), y, _mm256_set1_ps(1.5f));
-    storePair(_mm256_mul_ps(_mm256_mul_ps(scaled, y), step), out);
+    storePair(_mm256_div_ps(scaled, _mm256_sqrt_ps(length)), out);
     return true;
 }
 
