@@ -218,11 +218,12 @@ BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStora
     constexpr float kStepPerUnit = float((kCubicAdaptiveStep - kCubicCentreStep) / kUint8Max);
     const float step = float(kCubicCentreStep) + float(r.centre) * kStepPerUnit;
     const __m128 atCorner = _mm_set1_ps(abc * (8.0f - 18.0f * step)), atEdge = _mm_set1_ps(abc * (9.0f * step - 3.0f));
-    const __m128 three = _mm_set1_ps(3.0f);
     const __m128 xx = _mm_mul_ps(x, x);
-    // Per edge k: the weights of its control next to corner k (near) and next to corner k + 1 (far).
-    const __m128 near = _mm_fmadd_ps(_mm_mul_ps(three, xx), next, atEdge);
-    const __m128 far = _mm_fmadd_ps(_mm_mul_ps(three, x), _mm_mul_ps(next, next), atEdge);
+    // Per edge k: the weights of its control next to corner k (near, 3 x_k^2 x_{k+1}) and next to
+    // corner k + 1 (far, 3 x_k x_{k+1}^2), from one product 3 x_k x_{k+1}.
+    const __m128 products3 = _mm_mul_ps(_mm_set1_ps(3.0f), _mm_mul_ps(x, next));
+    const __m128 near = _mm_fmadd_ps(products3, x, atEdge);
+    const __m128 far = _mm_fmadd_ps(products3, next, atEdge);
     // Each corner's normal carries its own cubic term, the centre's share and both edge controls
     // beside it (each is the corner's normal plus an offset): near of its edge, far of the one before.
     const __m128 farBefore = _mm_permute_ps(far, _MM_SHUFFLE(3, 1, 0, 2));
@@ -397,10 +398,10 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     const float stepQ = float(kCubicCentreStep) + float(q.centre) * kStepPerUnit;
     const __m256 atCorner = _mm256_set_m128(_mm_set1_ps(abcQ * (8.0f - 18.0f * stepQ)), _mm_set1_ps(abcR * (8.0f - 18.0f * stepR)));
     const __m256 atEdge = _mm256_set_m128(_mm_set1_ps(abcQ * (9.0f * stepQ - 3.0f)), _mm_set1_ps(abcR * (9.0f * stepR - 3.0f)));
-    const __m256 three = _mm256_set1_ps(3.0f);
     const __m256 xx = _mm256_mul_ps(x, x);
-    const __m256 near = _mm256_fmadd_ps(_mm256_mul_ps(three, xx), next, atEdge);
-    const __m256 far = _mm256_fmadd_ps(_mm256_mul_ps(three, x), _mm256_mul_ps(next, next), atEdge);
+    const __m256 products3 = _mm256_mul_ps(_mm256_set1_ps(3.0f), products);
+    const __m256 near = _mm256_fmadd_ps(products3, x, atEdge);
+    const __m256 far = _mm256_fmadd_ps(products3, next, atEdge);
     const __m256 farBefore = _mm256_permute_ps(far, _MM_SHUFFLE(3, 1, 0, 2));
     const __m256 corner = _mm256_add_ps(_mm256_fmadd_ps(xx, x, atCorner), _mm256_add_ps(near, farBefore));
     __m256 n0, n1, n2;
