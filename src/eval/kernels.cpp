@@ -250,8 +250,10 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     if (!(sum > 0.0f)) return n;
     const __m128 along = _mm_add_ps(x, next);
     const __m128 quotients = _mm_div_ps(next, along);  // lane 3: 0 / 0, unused
-    const __m128 inverseSum = _mm_div_ss(_mm_set_ss(1.0f), _mm_set_ss(sum));
-    const __m128 weight = _mm_mul_ps(_mm_mul_ps(a2, previous), broadcastAvx2<0>(inverseSum));
+    // Divided by the sum, not times its reciprocal: within 1e-19 or so of a corner the sum is
+    // subnormal, its reciprocal overflows, and an edge with a_k = 0 got 0 * inf (NaN normals
+    // before).
+    const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, previous), _mm_set1_ps(sum));
     // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
     const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
     const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
@@ -293,8 +295,8 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 // Lagrange weights at t_k are x_k (x_k - x_{k+1}) / s_k^2, 4 x_k x_{k+1} / s_k^2 and
 // x_{k+1} (x_{k+1} - x_k) / s_k^2, so the blend times M = (sum of a_j^2) s_0^2 s_1^2 s_2^2 is
 // M N + sum_k a_k^2 lambda_k s_{k+1}^2 s_{k+2}^2 (those three terms' numerators), the same
-// direction, which the normalization keeps and the scale it drops. The divisions were the head of
-// the kernel's longest dependency chain.
+// direction, which the normalization keeps and the scale it drops. The divisions sat on a long
+// dependency chain (about a tenth of the time per coherent hit here).
 BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
                                            glm::vec2 uv) noexcept {
     // x = (a, b, c, 0); edge k runs from corner k to `next` (k + 1), `previous` is corner k + 2.

@@ -210,3 +210,43 @@ TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kerne
     CHECK(checked > 100000);
     CHECK(flagged > 0);
 }
+
+// Cubic's AVX2 kernel scales the blend by M = (sum of a_j^2) s_0^2 s_1^2 s_2^2, which falls like
+// eps^4 within eps of a corner; below 2^-40 (eps about 1e-3) it takes the divided form, where the
+// scaled one would underflow. Points on both sides of that switch and far past it, next to every
+// corner and edge, in every instruction set, one hit at a time and in a batch. (Within about
+// 1e-19 of a corner the divided form took the reciprocal of a subnormal sum: NaN, before.)
+TEST_CASE("Kernels: Cubic near corners and edges gives finite unit normals, the scalar kernel's, one hit or many",
+          "[kernels][cubic]") {
+    std::vector<glm::vec2> points;
+    for (const float eps : {1e-2f, 3e-3f, 1e-3f, 3e-4f, 1e-4f, 1e-6f, 1e-9f, 1e-20f, 1e-30f, 0.0f})
+        for (const glm::vec2 p : {glm::vec2(eps, eps), glm::vec2(1.0f - 2.0f * eps, eps), glm::vec2(eps, 1.0f - 2.0f * eps),
+                                  glm::vec2(0.5f, eps), glm::vec2(eps, 0.5f), glm::vec2(0.5f - eps, 0.5f)})
+            points.push_back(p);
+    for (const Mesh& mesh : {suite::torus(24, 8).mesh, suite::irregularTorus(24, 8, 3).mesh})
+        for (const bool supplied : {false, true}) {
+            const auto field = detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {Method::Cubic});
+            const void* records = field->records();
+            const auto reference = selectKernel(field.get(), InstructionSet::Scalar);
+            std::vector<Hit> hits;
+            for (std::uint32_t f = 0; f < field->faceCount; ++f)
+                for (const glm::vec2 p : points) hits.push_back({f, p});
+            for (InstructionSet isa : available()) {
+                INFO(detail::toString(isa) << (supplied ? ", supplied normals" : ", computed normals"));
+                const auto kernel = selectKernel(field.get(), isa);
+                std::vector<glm::vec3> batch(hits.size());
+                detail::evaluateMany(*field, hits, batch, isa);
+                std::size_t notUnit = 0, different = 0;
+                double worst = 0.0;
+                for (std::size_t i = 0; i < hits.size(); ++i) {
+                    const glm::vec3 n = kernel(records, field.get(), hits[i].face, hits[i].barycentric);
+                    notUnit += !test::isUnit(n);
+                    different += n != batch[i];
+                    worst = std::max(worst, test::degreesBetween(n, reference(records, field.get(), hits[i].face, hits[i].barycentric)));
+                }
+                CHECK(notUnit == 0);
+                CHECK(different == 0);
+                CHECK(worst <= 5e-5);
+            }
+        }
+}
