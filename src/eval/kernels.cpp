@@ -250,7 +250,7 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     if (!(sum > 0.0f)) return n;
     const __m128 along = _mm_add_ps(x, next);
     const __m128 quotients = _mm_div_ps(next, along);  // lane 3: 0 / 0, unused
-    // Divided by the sum, not times its reciprocal: within 1e-19 or so of a corner the sum is
+    // Divided by the sum, not times its reciprocal: about 1e-20 from a corner the sum is
     // subnormal, its reciprocal overflows, and an edge with a_k = 0 got 0 * inf (NaN normals
     // before).
     const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, previous), _mm_set1_ps(sum));

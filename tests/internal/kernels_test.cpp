@@ -214,8 +214,8 @@ TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kerne
 // Cubic's AVX2 kernel scales the blend by M = (sum of a_j^2) s_0^2 s_1^2 s_2^2, which falls like
 // eps^4 within eps of a corner; below 2^-40 (eps about 1e-3) it takes the divided form, where the
 // scaled one would underflow. Points on both sides of that switch and far past it, next to every
-// corner and edge, in every instruction set, one hit at a time and in a batch. (Within about
-// 1e-19 of a corner the divided form took the reciprocal of a subnormal sum: NaN, before.)
+// corner and edge, in every instruction set, one hit at a time and in a batch. (About 1e-20
+// from a corner the divided form took the reciprocal of a subnormal sum: NaN, before.)
 TEST_CASE("Kernels: Cubic near corners and edges gives finite unit normals, the scalar kernel's, one hit or many",
           "[kernels][cubic]") {
     std::vector<glm::vec2> points;
