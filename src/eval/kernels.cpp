@@ -233,7 +233,7 @@ BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStora
     __m128 normals = _mm_mul_ps(broadcastAvx2<0>(corner), n0);
     normals = _mm_fmadd_ps(broadcastAvx2<1>(corner), n1, normals);
     normals = _mm_fmadd_ps(broadcastAvx2<2>(corner), n2, normals);
-    // Low half: the controls next to corner k times near_k; high half: next to k + 1 times far_k.
+    // Lanes 0-2: the controls next to corner k times near_k; lanes 3-5: next to k + 1 times far_k.
     const __m256 nearFar = _mm256_set_m128(far, near);
     __m256 offsets = _mm256_mul_ps(tripleWeights<0>(nearFar), int16x8Avx2(r.edge[0][0]));
     offsets = _mm256_fmadd_ps(tripleWeights<1>(nearFar), int16x8Avx2(r.edge[1][0]), offsets);
@@ -288,7 +288,7 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 // Cubic with AVX2 + FMA: cubicBlendScalar's arithmetic with the three corners, edges and
 // correction terms in the lanes of one register each, so that the weights take a few vector
 // operations instead of scalar loops. The two sums over each edge's controls (near, far) and two
-// of the three over the correction's values (t = 0, 1/2) run in the halves of one 256-bit
+// of the three over the correction's values (t = 0, 1/2) run in lanes 0-2 and 3-5 of one 256-bit
 // register: the same operations per lane as one 128-bit register each, in half the instructions.
 //
 // The correction without divisions (docs/method.md, "Evaluation"): with s_k = x_k + x_{k+1}, the
@@ -377,7 +377,7 @@ BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
 // cubicAvx2 for two hits at once, one per 128-bit half: the same operations per lane, hence the
 // same bits, with the weights, the correction's coefficients and the normalization shared by two
 // hits. Where the two sums of a pair stay apart they are two registers here (offsets and
-// offsetsFar; e0, e1 and e2), as in the 128-bit form's halves. Pairs with a face on the clamping
+// offsetsFar; e0, e1 and e2), as in the single-hit form's lanes 0-2 and 3-5. Pairs with a face on the clamping
 // path, or a hit whose correction's scale is below kCubicScaledLeast, take cubicAvx2 per hit.
 BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q, const FieldStorage& s, glm::vec2 uv,
                                           glm::vec2 uw, glm::vec3* out) noexcept {
