@@ -135,20 +135,22 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     // numbers its roots from the count of those before it. fanOfCorner holds each corner's root
     // until the roots have their numbers.
     Fans fans;
-    fans.fanOfCorner.resize(cornerCount);
     if (chunkCount(threads, cornerCount) == 1) {
-        // On one thread, in one pass: a root is a corner's smallest, numbered when first met,
-        // and the corners after it read its number. Then the fans' vertices, at their roots.
+        // On one thread, in one pass over the links themselves: every link points to a smaller
+        // corner of the same set (a root is its set's smallest), so in increasing order a corner
+        // is a root, numbered when met, or takes the number its parent already got. The links
+        // become the fans' numbers in place (12 bytes a face fewer at this step's peak). Then the
+        // fans' vertices, at their roots.
+        Buffer<std::uint32_t>& links = sets.parents();
         std::uint32_t fanCount = 0;
-        for (std::uint32_t c = 0; c < cornerCount; ++c) {
-            const std::uint32_t root = sets.find<false>(c);
-            fans.fanOfCorner[c] = root == c ? fanCount++ : fans.fanOfCorner[root];
-        }
+        for (std::uint32_t c = 0; c < cornerCount; ++c) links[c] = links[c] == c ? fanCount++ : links[links[c]];
+        fans.fanOfCorner = std::move(links);
         fans.vertexOfFan.resize(fanCount);
         for (std::uint32_t c = 0, fan = 0; fan < fanCount; ++c)
             if (fans.fanOfCorner[c] == fan) fans.vertexOfFan[fan++] = vertexAt(triangles, c);
         return fans;
     }
+    fans.fanOfCorner.resize(cornerCount);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = sets.root(c);
     });

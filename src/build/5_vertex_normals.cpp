@@ -195,7 +195,7 @@ private:
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
                           VertexWeighting weighting, std::span<const glm::vec3> supplied,
-                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads,
+                          const EdgeTopology* topology, double creaseAngleRadians, unsigned threads,
                           bool keepCornerGroups) {
     if (!supplied.empty()) {
         const std::size_t fanCount = fans.count();
@@ -317,7 +317,9 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
         if (const std::uint32_t fan = fans.fanOfCorner[c]; fan < fanCount && isFolded[fan])
             corners[fill[slot(fan)]++] = c;  // increasing within each fan
 
-    FoldSplitter splitter(fans, triangles, geometry, topology, creaseAngleRadians, weights);
+    EdgeTopology rebuilt;
+    if (!topology) rebuilt = buildEdgeTopology(triangles, positions.size(), threads);
+    FoldSplitter splitter(fans, triangles, geometry, topology ? *topology : rebuilt, creaseAngleRadians, weights);
     for (std::size_t i = 0; i < folded.size(); ++i)
         splitter.split(folded[i], {corners.data() + start[i], corners.data() + start[i + 1]});
     dropStaleCornerGroups(fans);

@@ -30,14 +30,16 @@ inline constexpr double kFoldMargin = 1e-3;
 /// kFoldMargin above one of the fan's faces (a fold), the fold rule splits the fan until no fan
 /// is: the corner of the lowest such face leaves (a fan of its own with its face's normal), the
 /// rest is regrouped by the smooth edges (`topology`, `creaseAngleRadians`, as findFans) left
-/// between its corners, and each group gets its own average. Fans that are not folded keep their
+/// between its corners, and each group gets its own average (`topology`: the triangles'; null:
+/// built here from them when a fold is found: the same topology, so the same fans, and a build
+/// that frees its topology before this step holds it only for the rare mesh with a fold). Fans that are not folded keep their
 /// numbers and normals; the new fans are numbered after them. `keepCornerGroups`: leave the
 /// corners grouped by fan in fans.byFan wherever no fan is split (step 6 of the B-spline reads
 /// them); without it they may be left unset.
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
                           std::span<const glm::uvec3> triangles, const FaceGeometry& geometry,
                           VertexWeighting weighting, std::span<const glm::vec3> supplied,
-                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads = 1,
+                          const EdgeTopology* topology, double creaseAngleRadians, unsigned threads = 1,
                           bool keepCornerGroups = true);
 
 }  // namespace bsnormal::detail

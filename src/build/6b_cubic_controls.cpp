@@ -108,8 +108,38 @@ glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], d
     return ((8.0 - 18.0 * s) * corners + (9.0 * s - 3.0) * edges) / 6.0;
 }
 
+Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles, const Fans& fans,
+                                          const FaceGeometry& geometry, const EdgeTopology& topology,
+                                          unsigned threads) {
+    auto normal = [&](std::size_t corner) { return cubicCornerNormal(fans, corner); };
+    // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
+    // normal at both of its ends (the edges the field is continuous across). Degenerate faces
+    // do not count: one on an edge would otherwise cut the join of the two faces that shade.
+    Buffer<std::uint32_t> joined(3 * triangles.size(), kNone);
+    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto e = std::uint32_t(begin); e < end; ++e) {
+            std::uint32_t h[2], count = 0;
+            for (const std::uint32_t half : topology.halfEdgesOf(e)) {
+                if (geometry.degenerate(half / 3)) continue;
+                if (count < 2) h[count] = half;
+                ++count;
+            }
+            if (count != 2) continue;
+            const std::uint32_t a = h[0], b = h[1];
+            if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
+                vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
+                continue;
+            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
+            joined[a] = b;
+            joined[b] = a;
+        }
+    });
+
+    return joined;
+}
+
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology,
+                                   const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads) {
     // The loops whose every item writes its own elements run in parallel; the groups' sort and
     // the fit's sums (order-dependent in floating point) on one thread.
@@ -141,29 +171,6 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         }
     }
     auto groupOf = [&](std::size_t corner) { return groupOfFan[fans.fanOfCorner[corner]]; };
-
-    // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
-    // normal at both of its ends (the edges the field is continuous across). Degenerate faces
-    // do not count: one on an edge would otherwise cut the join of the two faces that shade.
-    Buffer<std::uint32_t> joined(cornerCount, kNone);
-    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (auto e = std::uint32_t(begin); e < end; ++e) {
-            std::uint32_t h[2], count = 0;
-            for (const std::uint32_t half : topology.halfEdgesOf(e)) {
-                if (geometry.degenerate(half / 3)) continue;
-                if (count < 2) h[count] = half;
-                ++count;
-            }
-            if (count != 2) continue;
-            const std::uint32_t a = h[0], b = h[1];
-            if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
-                vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
-                continue;
-            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
-            joined[a] = b;
-            joined[b] = a;
-        }
-    });
 
     // PN's derivative along each half-edge at its start, d = 2 (m - n), m the mid-edge normal:
     // side 0 toward the corner's next, side 1 toward its previous (the fit, the residual and the
@@ -226,6 +233,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             }
         });
     }
+    Buffer<glm::dvec3>().swap(t1);  // the fit's alone
+    Buffer<glm::dvec3>().swap(t2);
 
     // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|. The rows'
     // squares in parallel (-1: the row does not count), their sums per group on one thread, in
@@ -265,8 +274,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     CubicControls out;
     // The edge controls: n + (S e (in n's tangent plane) + d) / 6, half the fit's step and half PN's,
-    // then both controls of the edge moved by the same vector, toward PN's midpoint.
-    out.edge.assign(2 * cornerCount, glm::dvec3(0.0));
+    // then both controls of the edge moved by the same vector, toward PN's midpoint. Computed by
+    // the half-edges that are not the higher of a joined edge, numbered in half-edge order.
     struct Step {
         glm::dvec3 pn, tangent;  // PN's step d and the fit's S e in n's tangent plane, both bounded
     };
@@ -277,27 +286,35 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         return Step{limited(pnStep[2 * from + std::size_t(side)], kCubicLargestStep),
                     limited(je - glm::dot(je, n) * n, kCubicLargestStep)};
     };
-    // Two passes: the half-edges that compute, then those that copy the lower half-edge's.
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+    auto computes = [&](std::size_t c) { return joined[c] == kNone || joined[c] > c; };
+    const Buffer<std::uint32_t> pairsBefore = keptBeforeChunks(threads, cornerCount, computes);
+    out.edgePairs.resize(2 * std::size_t(pairsBefore.back()));
+    out.pairOf.resize(cornerCount);
+    out.reversed.resize(cornerCount);
+    // Two passes: the half-edges that compute, then those that read the lower half-edge's pair.
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t pair = pairsBefore[chunk];
         for (std::size_t c = begin; c < end; ++c) {
-            if (const std::uint32_t other = joined[c]; other != kNone && other < c) continue;
+            if (!computes(c)) continue;
             const std::size_t next = nextCorner(std::uint32_t(c));
             const Step a = step(c, 0), b = step(next, 1);  // next's previous is c
             // The shift that makes the sum of the two steps PN's (the edge's midpoint PN's), gated.
             const glm::dvec3 shift = cubicGate(edgeResidual(c, next), kCubicMidpointGate) *
                                      ((a.pn - a.tangent) + (b.pn - b.tangent)) / 12.0;
-            out.edge[2 * c] = (0.5 * a.tangent + 0.5 * a.pn) / 3.0 + shift;
-            out.edge[2 * c + 1] = (0.5 * b.tangent + 0.5 * b.pn) / 3.0 + shift;
+            out.edgePairs[2 * std::size_t(pair)] = (0.5 * a.tangent + 0.5 * a.pn) / 3.0 + shift;
+            out.edgePairs[2 * std::size_t(pair) + 1] = (0.5 * b.tangent + 0.5 * b.pn) / 3.0 + shift;
+            out.pairOf[c] = pair++;
+            out.reversed[c] = 0;
         }
     });
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {
-            const std::uint32_t other = joined[c];
-            if (other == kNone || !(other < c)) continue;
-            out.edge[2 * c] = out.edge[2 * std::size_t(other) + 1];  // the lower half-edge's, in this direction
-            out.edge[2 * c + 1] = out.edge[2 * std::size_t(other)];
+            if (computes(c)) continue;
+            out.pairOf[c] = out.pairOf[joined[c]];  // the lower half-edge's, the other way round
+            out.reversed[c] = 1;
         }
     });
+    Buffer<glm::dvec3>().swap(pnStep);  // the edge controls were its last reader: freed before the correction's array
 
     // The centre rule's fade: the largest angle between the face's corner normals.
     out.centre.resize(faceCount);
@@ -320,8 +337,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             q.c[std::size_t(k)] = n[k];
         }
         for (int k = 0; k < 3; ++k) {
-            edge[2 * k] = n[k] + out.edge[2 * (3 * f + k)];
-            edge[2 * k + 1] = n[(k + 1) % 3] + out.edge[2 * (3 * f + k) + 1];
+            edge[2 * k] = n[k] + out.edge(3 * f + std::size_t(k), 0);
+            edge[2 * k + 1] = n[(k + 1) % 3] + out.edge(3 * f + std::size_t(k), 1);
         }
         // Edge k's controls in the exponent table's order: (2,1,0) (1,2,0) (0,2,1) (0,1,2) (1,0,2) (2,0,1).
         q.c[3] = edge[0];

@@ -1,7 +1,7 @@
 #pragma once
 // Step 6b, Method::Cubic only: the cubic Bezier controls of every face and the cross-derivative
 // correction of every joined edge (docs/method.md, "The cubic method"). Runs on the final fans
-// (the fold rule of step 5 already ran) and before the topology is freed.
+// (the fold rule of step 5 already ran); of the topology it needs only findJoinedHalfEdges'.
 
 #include "build/2_topology.hpp"
 #include "build/3_face_geometry.hpp"
@@ -19,16 +19,35 @@ namespace bsnormal::detail {
 /// What step 7 encodes into CubicFace records, in double. Corner c = 3 f + k, half-edge c runs
 /// from corner c to the next corner of its face (common/indices.hpp).
 struct CubicControls {
-    /// Per half-edge, two inner controls of its edge as offsets from their own corner's normal:
-    /// [2 c] next to corner c, [2 c + 1] next to the next corner. Both half-edges of a joined edge
-    /// hold the same two values, bit for bit (computed once, for the lower half-edge).
-    Buffer<glm::dvec3> edge;
+    /// The two inner controls of each edge as offsets from their own corner's normal, once per
+    /// joined edge (both half-edges read the same two values, bit for bit) and once per half-edge
+    /// elsewhere: pair p's [2 p] next to the start of the half-edge that computed it, [2 p + 1]
+    /// next to its end. Once per edge, not per half-edge: 72 bytes a face instead of 144 on a
+    /// closed mesh, the largest array of the build's peak after the correction.
+    Buffer<glm::dvec3> edgePairs;
+    /// Per half-edge: its pair; and 1 where it reads the pair the other way round (the higher
+    /// half-edge of a joined edge).
+    Buffer<std::uint32_t> pairOf;
+    Buffer<std::uint8_t> reversed;
     /// Per half-edge, the correction V at t = 0, 1/2, 1 along it ([3 c + i]); zero where the edge
     /// is not joined.
     Buffer<glm::dvec3> correction;
     /// Per face, the centre rule's fade x in [0, 1] (0: step kCubicCentreStep, 1: kCubicAdaptiveStep).
     Buffer<double> centre;
+
+    /// Half-edge c's inner control next to its start (side 0) or next to its end (side 1).
+    const glm::dvec3& edge(std::size_t c, int side) const {
+        return edgePairs[2 * std::size_t(pairOf[c]) + std::size_t(side ^ int(reversed[c]))];
+    }
 };
+
+/// Per half-edge: the other half-edge of a manifold, consistently wound edge where both faces
+/// are non-degenerate and have the same normal at both of its ends (the edges the field is
+/// continuous across, "joined"), kNone elsewhere. The one thing of the topology step 6b reads:
+/// the pipeline frees the topology after it, before 6b's large arrays.
+Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles, const Fans& fans,
+                                          const FaceGeometry& geometry, const EdgeTopology& topology,
+                                          unsigned threads = 1);
 
 /// The corner normals the cubic interpolates: the fans' normals rounded to float, as the records
 /// keep them.
@@ -56,8 +75,9 @@ inline double cubicGate(double rho, double gate) {
     return 1.0 / (1.0 + (q * q) * (q * q));
 }
 
+/// `joined`: findJoinedHalfEdges' (freed on return).
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology,
+                                   const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads = 1);
 
 /// The centre control of a face from its corner normals n, its six edge controls (absolute, in the

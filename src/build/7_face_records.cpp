@@ -247,7 +247,9 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
 
 void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry,
                        const CubicControls& controls, unsigned threads) {
-    const double largestEdge = largestComponent(threads, controls.edge.size(), [&](std::size_t c) { return controls.edge[c]; });
+    // Over each edge's pair once: the same values as over every half-edge's.
+    const double largestEdge =
+        largestComponent(threads, controls.edgePairs.size(), [&](std::size_t i) { return controls.edgePairs[i]; });
     storage.edgeScale = float(largestEdge / double(kInt16Max));
 
     storage.cubic.resize(storage.faceCount);
@@ -278,7 +280,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
             double drop[3] = {0.0, 0.0, 0.0};  // per edge: 5/4 of its largest correction value along ng
             for (int k = 0; k < 3; ++k) {
                 for (int side = 0; side < 2; ++side) {
-                    const glm::dvec3& e = controls.edge[2 * (3 * f + std::size_t(k)) + std::size_t(side)];
+                    const glm::dvec3& e = controls.edge(3 * f + std::size_t(k), side);
                     glm::dvec3 stored;
                     for (int i = 0; i < 3; ++i) {
                         r.edge[k][side][i] = static_cast<std::int16_t>(encodeScaled(e[i], storage.edgeScale, kInt16Max));

@@ -68,13 +68,21 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
         return storage;
     }
 
+    // Step 4 reads each edge's half-edges, not each half-edge's edge: for Phong and PN (whose
+    // fold rule builds the topology again if it needs it) that table is freed before step 4's peak.
+    const bool topologyAfter = options.method == Method::BSpline || options.method == Method::Cubic;
+    if (!prepared && !topologyAfter) Buffer<std::uint32_t>().swap(built.edgeOfHalfEdge);
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
     // A refit's topology holds the fans across every joinable edge: they are the fans wherever
     // every such edge is smooth.
     Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads, prepared ? &prepared->joinableFans : nullptr);
-    // The fold rule regroups the corners of folded fans by the smooth edges between them.
-    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals, topology,
-                         crease, threads, options.method == Method::BSpline);
+    // The fold rule regroups the corners of folded fans by the smooth edges between them. Phong
+    // and PN read nothing more of the topology: a built one is freed here, before the vertex
+    // normals, and built again only for a mesh with a fold.
+    if (!prepared && !topologyAfter) built = {};
+    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, options.weighting, mesh.normals,
+                         prepared || topologyAfter ? &topology : nullptr, crease, threads,
+                         options.method == Method::BSpline);
     if (options.method != Method::BSpline) fans.byFan.reset();  // only the B-spline's step 6 reads them
     // Everything after works on the final fans: the topology is freed before the largest
     // temporaries. The B-spline's edge details keep what they need of it to compute each edge
@@ -83,14 +91,22 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     if (options.method == Method::BSpline && !prepared) firstBuilt = firstHalfEdgeOfEdges(topology, threads);
     const std::span<const std::uint32_t> firstHalfEdge = prepared ? prepared->firstHalfEdge : firstBuilt;
     if (options.method == Method::Cubic) {
-        // The cubic's controls and corrections need the faces across each edge.
-        const CubicControls controls =
-            computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, topology, threads);
+        // The cubic's controls and corrections need the faces across each joined edge, and nothing
+        // else of the topology: it is freed before their arrays; the faces' areas and the fans'
+        // vertices (6b's last) before the records'.
+        Buffer<std::uint32_t> joinedHalfEdges = findJoinedHalfEdges(mesh.triangles, fans, geometry, topology, threads);
         built = {};
+        const CubicControls controls =
+            computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, std::move(joinedHalfEdges), threads);
+        Buffer<double>().swap(geometry.area);
+        Buffer<std::uint32_t>().swap(fans.vertexOfFan);
         buildCubicRecords(*storage, fans, geometry, controls, threads);
         return storage;
     }
     built = {};
+    // Phong's and PN's records read the face normals alone: the areas (and with them
+    // geometry.degenerate) are freed before the records' arrays.
+    if (options.method == Method::Phong || options.method == Method::PN) Buffer<double>().swap(geometry.area);
     switch (options.method) {
     case Method::Phong:
         buildPhongRecords(*storage, fans, geometry, threads);

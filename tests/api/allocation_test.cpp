@@ -1,14 +1,18 @@
-// Evaluation allocates nothing. Allocations are counted by replacing every global operator new
-// and delete of this test program (each operator new in the library, static or shared, resolves
-// to them); the counter is per thread, so no other thread can disturb a count. Its own program:
-// ThreadSanitizer defines these operators itself, and the concurrency tests run under it.
+// Evaluation allocates nothing, and a build holds a bounded heap. Allocations are counted by
+// replacing every global operator new and delete of this test program (each operator new in the
+// library, static or shared, resolves to them); the counters are per thread, so no other thread
+// can disturb a count. Its own program: ThreadSanitizer defines these operators itself, and the
+// concurrency tests run under it.
 
 #include "surfaces.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -16,19 +20,45 @@
 
 namespace {
 thread_local std::size_t tAllocations = 0;
+// Bytes asked for and not yet released on this thread, and their largest since the test reset it.
+thread_local std::int64_t tBytes = 0, tPeakBytes = 0;
 }  // namespace
 
 // Every replaceable allocation function ([new.delete]) is replaced, so that a sanitizer's own
-// versions never pair with these: the ordinary, array, aligned and nothrow forms all count.
+// versions never pair with these: the ordinary, array, aligned and nothrow forms all count. Each
+// block starts kHeader bytes (or its alignment, if larger) after what malloc returned, and keeps
+// the size asked for and that start just before it: the bytes counted are the ones asked for, not
+// malloc's rounding or an aligned block's slack.
 namespace {
+constexpr std::size_t kHeader = 2 * sizeof(std::size_t);
+static_assert(kHeader <= alignof(std::max_align_t));
+
 void* allocate(std::size_t size, std::size_t align) {
     ++tAllocations;
     size = size == 0 ? 1 : size;
-    return align <= alignof(std::max_align_t) ? std::malloc(size) : std::aligned_alloc(align, (size + align - 1) / align * align);
+    const std::size_t offset = std::max(align, kHeader);
+    void* base = offset <= alignof(std::max_align_t) ? std::malloc(size + offset)
+                                                     : std::aligned_alloc(offset, (size + 2 * offset - 1) / offset * offset);
+    if (!base) return nullptr;
+    char* p = static_cast<char*>(base) + offset;
+    std::memcpy(p - kHeader, &size, sizeof size);
+    std::memcpy(p - sizeof base, &base, sizeof base);
+    tBytes += std::int64_t(size);
+    tPeakBytes = std::max(tPeakBytes, tBytes);
+    return p;
 }
 void* allocateOrThrow(std::size_t size, std::size_t align) {
     if (void* p = allocate(size, align)) return p;
     throw std::bad_alloc();
+}
+void release(void* p) noexcept {
+    if (!p) return;
+    std::size_t size;
+    void* base;
+    std::memcpy(&size, static_cast<char*>(p) - kHeader, sizeof size);
+    std::memcpy(&base, static_cast<char*>(p) - sizeof base, sizeof base);
+    tBytes -= std::int64_t(size);
+    std::free(base);
 }
 }  // namespace
 
@@ -40,18 +70,18 @@ void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return al
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size, 0); }
 void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate(size, std::size_t(a)); }
 void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate(size, std::size_t(a)); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete[](void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
 
 using namespace bsnormal;
 
@@ -106,5 +136,29 @@ TEST_CASE("Derivatives allocate nothing: evaluateNormalDerivatives, single and b
         const std::size_t during = tAllocations - before;
         CHECK(during == 0);
         CHECK(std::isfinite(sum.x + sum.y + sum.z));
+    }
+}
+
+// Issue 13's targets, on a torus of 100K faces (large enough that the build's per-face arrays,
+// not its few fixed ones, make the peak): the most heap a 1-thread build holds at once, the field
+// it returns included, is at most 4x the field's memoryBytes() and at most 512 bytes a face. The
+// base of this test held 5.4x (Cubic: the topology, PN's steps and every control at once) and
+// 4.7x (Phong: the topology through the vertex normals).
+TEST_CASE("Build: a 1-thread build holds at most 4x its field's bytes and 512 bytes a face at once, Cubic and Phong",
+          "[ownership]") {
+    const suite::Surface torus = suite::torus(316, 158);
+    const double faces = double(torus.mesh.triangles.size());
+    for (Method method : {Method::Cubic, Method::Phong}) {
+        INFO(toString(method));
+        Options options{method};
+        options.threads = 1;
+        const std::int64_t before = tBytes;
+        tPeakBytes = tBytes;
+        const auto field = NormalField::build(torus.mesh.viewWithoutNormals(), options);
+        const double peak = double(tPeakBytes - before);
+        INFO("peak " << peak / faces << " bytes a face, field " << double(field.memoryBytes()) / faces);
+        CHECK(double(tBytes - before) >= double(field.memoryBytes()));  // the counter sees the field
+        CHECK(peak <= 4.0 * double(field.memoryBytes()));
+        CHECK(peak <= 512.0 * faces);
     }
 }
