@@ -9,7 +9,7 @@
 // replaced operator new below), field_bytes_per_face (memoryBytes()), and hits/s for evaluation.
 //
 // Memory: the torus of F faces takes 18 bytes a face (9 MB at 500K); a build peaks at the
-// peak_bytes_per_face it reports (about 200 to 400 bytes a face): 4M faces need about 2 GB,
+// peak_bytes_per_face it reports (about 70 to 500 bytes a face): 4M faces need about 2 GB,
 // 16M about 8 GB, hence the flag.
 
 #include "benchmark_meshes.hpp"
@@ -171,7 +171,12 @@ void BM_ScaleBuild(benchmark::State& state, Method method) {
 }
 
 // A refit for new positions (the torus bent, alternately one way and the other), the topology
-// made once outside the timing. Args: layout, faces, threads.
+// made once outside the timing. Args: layout, faces, threads. Only the refit is timed (manual
+// time); each iteration also builds the same pose afresh, untimed, just before: build_ms is that
+// build's mean and refit_per_build the ratio of the sums, like against like (the same poses, the
+// same process and heap, interleaved, so a drift of the machine's load moves both). A refit
+// against BM_ScaleBuild's rows compares unlike things: those build the unbent torus only, in
+// another run, and at 1M faces each is a single iteration of a noisy machine.
 void BM_Refit(benchmark::State& state, Method method) {
     const Mesh& mesh = meshFor(Layout(state.range(0)), std::size_t(state.range(1)));
     if (mesh.triangles.empty()) return state.SkipWithError("no such mesh in this build (the Loop tools are off)");
@@ -180,17 +185,41 @@ void BM_Refit(benchmark::State& state, Method method) {
     const Topology topology(mesh.triangles, mesh.positions.size(), options.threads);
     std::vector<glm::vec3> poses[2] = {mesh.positions, mesh.positions};
     for (glm::vec3& p : poses[1]) p += glm::vec3(0.1f * p.y * p.y, 0.0f, 0.05f * p.x);
+    // One of each first, untimed: the first build of a run pays for memory the heap does not hold
+    // yet (Cubic at 1M faces, one iteration: a fresh build timed first took 1.3-1.5x the refit of
+    // the same pose right after it), so both timed calls find the heap as a refit loop leaves it.
+    {
+        const MeshView pose{poses[1], mesh.triangles};
+        benchmark::DoNotOptimize(NormalField::build(pose, options));
+        benchmark::DoNotOptimize(NormalField::build(pose, topology, options));
+    }
     std::size_t peak = 0, i = 0;
+    double refitSeconds = 0.0, buildSeconds = 0.0;
     for (auto _ : state) {
+        const MeshView pose{poses[i++ % 2], mesh.triangles};
+        auto start = std::chrono::steady_clock::now();
+        {
+            NormalField fresh = NormalField::build(pose, options);
+            benchmark::DoNotOptimize(fresh);
+        }
+        buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::size_t before = heapNow();
         resetPeak();
-        NormalField field = NormalField::build({poses[i++ % 2], mesh.triangles}, topology, options);
+        start = std::chrono::steady_clock::now();
+        {
+            NormalField field = NormalField::build(pose, topology, options);
+            benchmark::DoNotOptimize(field);
+        }
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         peak = std::max(peak, peakSinceReset() - before);
-        benchmark::DoNotOptimize(field);
+        refitSeconds += seconds;
+        state.SetIterationTime(seconds);
     }
     countFaces(state, mesh);
     state.counters["peak_bytes_per_face"] = double(peak) / double(mesh.triangles.size());
     state.counters["topology_bytes_per_face"] = double(topology.memoryBytes()) / double(mesh.triangles.size());
+    state.counters["build_ms"] = 1e3 * buildSeconds / double(state.iterations());
+    state.counters["refit_per_build"] = refitSeconds / buildSeconds;
 }
 
 // ---- Embree's BVH build of the same mesh --------------------------------------------------------
@@ -291,7 +320,7 @@ void registerAll(bool with16m) {
             ->ArgNames({"layout", "faces", "threads"})
             ->ArgsProduct({{kGrid}, main ? std::vector<std::int64_t>{1000, 16000, 1000000} : std::vector<std::int64_t>{1000, 16000}, threads})
             ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+            ->UseManualTime();
     }
 #ifdef BSNORMAL_BENCH_EMBREE
     benchmark::RegisterBenchmark("BM_EmbreeBVH", BM_EmbreeBVH)

@@ -51,6 +51,13 @@ def main():
     def ms(run):
         return run["real_time"] if run else None  # Unit: ms
 
+    def refit_ratio(refit, fresh):
+        # BM_Refit times a fresh build of the same poses beside each refit: its own ratio, where
+        # it has one (an older run's JSON has not: the ratio to BM_ScaleBuild's row then).
+        if refit and "refit_per_build" in refit:
+            return refit["refit_per_build"]
+        return ratio(ms(refit), ms(fresh))
+
     def nspf(run):
         return run["ns_per_face"] * 1e9 if run else None
 
@@ -141,7 +148,7 @@ def main():
                 f"{peak:.0f} B/face = {peak / field:.1f}x the field's {field:.0f} B/face", peak <= 4 * field and peak <= 512)
     for method in (D, "Phong"):
         refit = runs.get(("BM_Refit", method, 0, 1000000, 1, -1))
-        r = ratio(ms(refit), ms(build(method, 0, 1000000, 1)))
+        r = refit_ratio(refit, build(method, 0, 1000000, 1))
         if r is not None:
             row(f"{method} refit <= 0.5x the build, 1M faces, 1 thread", f"{r:.2f}x", r <= 0.5)
     w("")
@@ -205,16 +212,19 @@ def main():
     # ---- Refit
     w("## Refits")
     w("")
-    w("`NormalField::build(mesh, topology, options)` for new positions of the same triangles, the")
-    w("`bsnormal::Topology` made once; ms per refit and its ratio to a fresh build of the same run.")
+    w("`NormalField::build(mesh, topology, options)` for new positions of the same triangles (the torus")
+    w("bent one way and the other), the `bsnormal::Topology` made once; ms per refit, and a fresh build")
+    w("of the same poses timed in the same loop, just before each refit (BM_Refit's build_ms), and the")
+    w("ratio of the two.")
     w("")
     w("| method | faces | threads | refit ms | build ms | refit / build | topology B/face |")
     w("|---|---|---|---|---|---|---|")
     for key in sorted(k for k in runs if k[0] == "BM_Refit"):
         _, method, layout, faces, threads, _ = key
         refit, fresh = runs[key], build(method, layout, faces, threads)
-        w(f"| {method} | {faces} | {threads or 'all'} | {ms(refit):.1f} | {fmt(ms(fresh), 1)} | "
-          f"{fmt(ratio(ms(refit), ms(fresh)), 2)} | {refit['topology_bytes_per_face']:.0f} |")
+        fresh_ms = refit["build_ms"] if "build_ms" in refit else ms(fresh)
+        w(f"| {method} | {faces} | {threads or 'all'} | {ms(refit):.1f} | {fmt(fresh_ms, 1)} | "
+          f"{fmt(refit_ratio(refit, fresh), 2)} | {refit['topology_bytes_per_face']:.0f} |")
     w("")
 
     # ---- Evaluation
