@@ -115,7 +115,8 @@ Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles,
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
     // normal at both of its ends (the edges the field is continuous across). Degenerate faces
     // do not count: one on an edge would otherwise cut the join of the two faces that shade.
-    Buffer<std::uint32_t> joined(3 * triangles.size(), kNone);
+    Buffer<std::uint32_t> joined;
+    parallelFill(threads, joined, 3 * triangles.size(), kNone);
     forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             std::uint32_t h[2], count = 0;
@@ -200,11 +201,18 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         t1[g] = glm::normalize(glm::cross(n, helper));
         t2[g] = glm::cross(n, t1[g]);
     }
-    Buffer<glm::dmat3> jacobian(groups, glm::dmat3(0.0));
+    // The large arrays that start from one value are filled chunk by chunk (parallelFill), so
+    // that the kernel's zeroing of their pages is spread over the threads, also for those the
+    // fit's serial sums then read.
+    Buffer<glm::dmat3> jacobian;
+    parallelFill(threads, jacobian, groups, glm::dmat3(0.0));
     {
-        Buffer<glm::dmat3> A(groups, glm::dmat3(0.0));
-        Buffer<glm::dvec3> B(groups, glm::dvec3(0.0));
-        Buffer<double> total(groups, 0.0);
+        Buffer<glm::dmat3> A;
+        Buffer<glm::dvec3> B;
+        Buffer<double> total;
+        parallelFill(threads, A, groups, glm::dmat3(0.0));
+        parallelFill(threads, B, groups, glm::dvec3(0.0));
+        parallelFill(threads, total, groups, 0.0);
         for (std::size_t c = 0; c < cornerCount; ++c) {
             if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
             for (int side = 0; side < 2; ++side) {
@@ -241,7 +249,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // corner order (order-dependent in floating point).
     Buffer<double> residual(groups, 0.0);
     {
-        Buffer<double> rowSquare(2 * cornerCount, -1.0);
+        Buffer<double> rowSquare;
+        parallelFill(threads, rowSquare, 2 * cornerCount, -1.0);
         forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t c = begin; c < end; ++c) {
                 if (geometry.degenerate(c / 3)) continue;  // as in the fit
@@ -376,7 +385,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double height = glm::length(glm::cross(chord, p[(k + 2) % 3] - p[k])) / glm::length(chord);
         return height > 0.0 && std::isfinite(height) ? height : 0.0;
     };
-    out.correction.assign(3 * cornerCount, glm::dvec3(0.0));
+    parallelFill(threads, out.correction, 3 * cornerCount, glm::dvec3(0.0));
     // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
     // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
     // face computed its own side.
