@@ -142,8 +142,8 @@ Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles,
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                    const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads) {
-    // The loops whose every item writes its own elements run in parallel; the groups' sort and
-    // the fit's sums (order-dependent in floating point) on one thread.
+    // The loops whose every item writes its own elements run in parallel, the fit's and the
+    // residual's sums per group too (below); the groups' sort on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
     // Read from the fans where needed, not copied: a per-corner array would be 72 bytes a face of
@@ -201,82 +201,112 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         t1[g] = glm::normalize(glm::cross(n, helper));
         t2[g] = glm::cross(n, t1[g]);
     }
-    // The large arrays that start from one value are filled chunk by chunk (parallelFill), so
-    // that the kernel's zeroing of their pages is spread over the threads, also for those the
-    // fit's serial sums then read.
-    Buffer<glm::dmat3> jacobian;
-    parallelFill(threads, jacobian, groups, glm::dmat3(0.0));
-    {
-        Buffer<glm::dmat3> A;
-        Buffer<glm::dvec3> B;
-        Buffer<double> total;
-        parallelFill(threads, A, groups, glm::dmat3(0.0));
-        parallelFill(threads, B, groups, glm::dvec3(0.0));
-        parallelFill(threads, total, groups, 0.0);
-        for (std::size_t c = 0; c < cornerCount; ++c) {
-            if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
-            for (int side = 0; side < 2; ++side) {
-                const glm::dvec3 e = position(neighbour(c, side)) - position(c);
-                const double ee = glm::dot(e, e);
-                if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
-                const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
-                const double weight = 0.5 / ee;
-                const std::uint32_t g = groupOf(c);
-                total[g] += weight * ee;
-                const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
-                const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
-                const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
-                A[g] += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
-                B[g] += weight * (y1 * r1 + y2 * r2);
-            }
+    // The fit's and the residual's sums per group are order-dependent in floating point: each
+    // group adds its corners in increasing order. On one thread that is one loop over the corners;
+    // on several the corners are grouped by group first (a stable counting sort keeps each group's
+    // increasing) and the groups sum their own in parallel: the same additions in the same order
+    // per group, so the same bits.
+    const bool grouped = chunkCount(threads, cornerCount) > 1;
+    Buffer<std::uint32_t> groupStart, groupCorners;
+    if (grouped)
+        groupCorners = groupByKey(threads, cornerCount, groups, [&](std::uint32_t c) { return groupOf(c); }, groupStart);
+    // Corner c's two rows: the edge e toward its neighbour on `side`, and PN's step d along it;
+    // false where the row does not count.
+    auto row = [&](std::size_t c, int side, glm::dvec3& e, double& ee) {
+        e = position(neighbour(c, side)) - position(c);
+        ee = glm::dot(e, e);
+        return ee > 0.0 && std::isfinite(0.5 / ee);  // else coincident ends: no direction
+    };
+    struct Sums {
+        glm::dmat3 A{0.0};
+        glm::dvec3 B{0.0};
+        double total = 0.0;
+    };
+    auto addToFit = [&](std::size_t c, std::uint32_t g, Sums& sums) {
+        if (geometry.degenerate(c / 3)) return;  // a face with no plane: its edges say nothing of the surface
+        for (int side = 0; side < 2; ++side) {
+            glm::dvec3 e;
+            double ee;
+            if (!row(c, side, e, ee)) continue;
+            const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
+            const double weight = 0.5 / ee;
+            sums.total += weight * ee;
+            const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
+            const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
+            const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
+            sums.A += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+            sums.B += weight * (y1 * r1 + y2 * r2);
         }
+    };
+    auto solve = [&](std::uint32_t g, const Sums& sums) {
+        if (!(sums.total > 1e-9)) return glm::dmat3(0.0);  // no edge: S = 0, the edge controls follow PN alone
+        const glm::dvec3 abc = glm::inverse(sums.A + 1e-9 * glm::dmat3(1.0)) * sums.B;
+        if (!finite(abc)) return glm::dmat3(0.0);
+        return abc.x * glm::outerProduct(t1[g], t1[g]) +
+               abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+               abc.z * glm::outerProduct(t2[g], t2[g]);
+    };
+    Buffer<glm::dmat3> jacobian(groups);
+    if (grouped) {
         forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t g = begin; g < end; ++g) {
-                if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
-                const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g];
-                if (!finite(abc)) continue;
-                jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
-                              abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
-                              abc.z * glm::outerProduct(t2[g], t2[g]);
+            for (auto g = std::uint32_t(begin); g < end; ++g) {
+                Sums sums;
+                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) addToFit(groupCorners[i], g, sums);
+                jacobian[g] = solve(g, sums);
             }
         });
+    } else {
+        Buffer<Sums> sums(groups, Sums{});
+        for (std::size_t c = 0; c < cornerCount; ++c) addToFit(c, groupOf(c), sums[groupOf(c)]);
+        for (auto g = std::uint32_t(0); g < groups; ++g) jacobian[g] = solve(g, sums[g]);
     }
     Buffer<glm::dvec3>().swap(t1);  // the fit's alone
     Buffer<glm::dvec3>().swap(t2);
 
-    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|. The rows'
-    // squares in parallel (-1: the row does not count), their sums per group on one thread, in
-    // corner order (order-dependent in floating point).
-    Buffer<double> residual(groups, 0.0);
-    {
-        Buffer<double> rowSquare;
-        parallelFill(threads, rowSquare, 2 * cornerCount, -1.0);
-        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t c = begin; c < end; ++c) {
-                if (geometry.degenerate(c / 3)) continue;  // as in the fit
-                for (int side = 0; side < 2; ++side) {
-                    const glm::dvec3 e = position(neighbour(c, side)) - position(c);
-                    const double ee = glm::dot(e, e);
-                    if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
-                    const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
-                    const double l = glm::length(d);
-                    if (!(l > kCubicSmallestStep)) continue;
-                    const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
-                    if (std::isfinite(rho)) rowSquare[2 * c + std::size_t(side)] = rho * rho;
+    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|.
+    auto rowSquare = [&](std::size_t c, int side) {  // -1: the row does not count
+        glm::dvec3 e;
+        double ee;
+        if (!row(c, side, e, ee)) return -1.0;
+        const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
+        const double l = glm::length(d);
+        if (!(l > kCubicSmallestStep)) return -1.0;
+        const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
+        return std::isfinite(rho) ? rho * rho : -1.0;
+    };
+    Buffer<double> residual(groups);
+    auto rms = [](double squares, std::uint32_t rows) { return rows ? std::sqrt(squares / double(rows)) : 0.0; };
+    if (grouped) {
+        forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (auto g = std::uint32_t(begin); g < end; ++g) {
+                double squares = 0.0;
+                std::uint32_t rows = 0;
+                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) {
+                    const std::uint32_t c = groupCorners[i];
+                    if (geometry.degenerate(c / 3)) continue;  // as in the fit
+                    for (int side = 0; side < 2; ++side)
+                        if (const double square = rowSquare(c, side); square >= 0.0) {
+                            squares += square;
+                            ++rows;
+                        }
                 }
+                residual[g] = rms(squares, rows);
             }
         });
+        Buffer<std::uint32_t>().swap(groupCorners);
+        Buffer<std::uint32_t>().swap(groupStart);
+    } else {
         Buffer<double> squares(groups, 0.0);
         Buffer<std::uint32_t> rows(groups, 0);
-        for (std::size_t c = 0; c < cornerCount; ++c)
-            for (int side = 0; side < 2; ++side) {
-                const double square = rowSquare[2 * c + std::size_t(side)];
-                if (!(square >= 0.0)) continue;
-                const std::uint32_t g = groupOf(c);
-                squares[g] += square;
-                ++rows[g];
-            }
-        for (std::size_t g = 0; g < groups; ++g) residual[g] = rows[g] ? std::sqrt(squares[g] / double(rows[g])) : 0.0;
+        for (std::size_t c = 0; c < cornerCount; ++c) {
+            if (geometry.degenerate(c / 3)) continue;
+            for (int side = 0; side < 2; ++side)
+                if (const double square = rowSquare(c, side); square >= 0.0) {
+                    squares[groupOf(c)] += square;
+                    ++rows[groupOf(c)];
+                }
+        }
+        for (std::size_t g = 0; g < groups; ++g) residual[g] = rms(squares[g], rows[g]);
     }
     // The larger residual of an edge's two ends (the gates' rho, the same from either face).
     auto edgeResidual = [&](std::size_t a, std::size_t b) { return std::max(residual[groupOf(a)], residual[groupOf(b)]); };
