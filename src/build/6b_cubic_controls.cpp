@@ -108,11 +108,42 @@ glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], d
     return ((8.0 - 18.0 * s) * corners + (9.0 * s - 3.0) * edges) / 6.0;
 }
 
+Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles, const Fans& fans,
+                                          const FaceGeometry& geometry, const EdgeTopology& topology,
+                                          unsigned threads) {
+    auto normal = [&](std::size_t corner) { return cubicCornerNormal(fans, corner); };
+    // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
+    // normal at both of its ends (the edges the field is continuous across). Degenerate faces
+    // do not count: one on an edge would otherwise cut the join of the two faces that shade.
+    Buffer<std::uint32_t> joined;
+    parallelFill(threads, joined, 3 * triangles.size(), kNone);
+    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (auto e = std::uint32_t(begin); e < end; ++e) {
+            std::uint32_t h[2], count = 0;
+            for (const std::uint32_t half : topology.halfEdgesOf(e)) {
+                if (geometry.degenerate(half / 3)) continue;
+                if (count < 2) h[count] = half;
+                ++count;
+            }
+            if (count != 2) continue;
+            const std::uint32_t a = h[0], b = h[1];
+            if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
+                vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
+                continue;
+            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
+            joined[a] = b;
+            joined[b] = a;
+        }
+    });
+
+    return joined;
+}
+
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, const EdgeTopology& topology,
+                                   const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads) {
-    // The loops whose every item writes its own elements run in parallel; the groups' sort and
-    // the fit's sums (order-dependent in floating point) on one thread.
+    // The loops whose every item writes its own elements run in parallel, the fit's and the
+    // residual's sums per group too (below); the groups' sort on one thread.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
     // Read from the fans where needed, not copied: a per-corner array would be 72 bytes a face of
@@ -142,29 +173,6 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     }
     auto groupOf = [&](std::size_t corner) { return groupOfFan[fans.fanOfCorner[corner]]; };
 
-    // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
-    // normal at both of its ends (the edges the field is continuous across). Degenerate faces
-    // do not count: one on an edge would otherwise cut the join of the two faces that shade.
-    Buffer<std::uint32_t> joined(cornerCount, kNone);
-    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (auto e = std::uint32_t(begin); e < end; ++e) {
-            std::uint32_t h[2], count = 0;
-            for (const std::uint32_t half : topology.halfEdgesOf(e)) {
-                if (geometry.degenerate(half / 3)) continue;
-                if (count < 2) h[count] = half;
-                ++count;
-            }
-            if (count != 2) continue;
-            const std::uint32_t a = h[0], b = h[1];
-            if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
-                vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
-                continue;
-            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
-            joined[a] = b;
-            joined[b] = a;
-        }
-    });
-
     // PN's derivative along each half-edge at its start, d = 2 (m - n), m the mid-edge normal:
     // side 0 toward the corner's next, side 1 toward its previous (the fit, the residual and the
     // edge controls all read it; computed once, in parallel).
@@ -193,80 +201,120 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         t1[g] = glm::normalize(glm::cross(n, helper));
         t2[g] = glm::cross(n, t1[g]);
     }
-    Buffer<glm::dmat3> jacobian(groups, glm::dmat3(0.0));
-    {
-        Buffer<glm::dmat3> A(groups, glm::dmat3(0.0));
-        Buffer<glm::dvec3> B(groups, glm::dvec3(0.0));
-        Buffer<double> total(groups, 0.0);
-        for (std::size_t c = 0; c < cornerCount; ++c) {
-            if (geometry.degenerate(c / 3)) continue;  // a face with no plane: its edges say nothing of the surface
-            for (int side = 0; side < 2; ++side) {
-                const glm::dvec3 e = position(neighbour(c, side)) - position(c);
-                const double ee = glm::dot(e, e);
-                if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;  // coincident ends: no direction
-                const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
-                const double weight = 0.5 / ee;
-                const std::uint32_t g = groupOf(c);
-                total[g] += weight * ee;
-                const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
-                const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
-                const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
-                A[g] += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
-                B[g] += weight * (y1 * r1 + y2 * r2);
-            }
+    // The fit's and the residual's sums per group are order-dependent in floating point: each
+    // group adds its corners in increasing order. On one thread that is one loop over the corners;
+    // on several the corners are grouped by group first (a stable counting sort keeps each group's
+    // increasing) and the groups sum their own in parallel: the same additions in the same order
+    // per group, so the same bits.
+    const bool grouped = chunkCount(threads, cornerCount) > 1;
+    Buffer<std::uint32_t> groupStart, groupCorners;
+    if (grouped)
+        groupCorners = groupByKey(threads, cornerCount, groups, [&](std::uint32_t c) { return groupOf(c); }, groupStart);
+    // Corner c's two rows: the edge e toward its neighbour on `side`, and PN's step d along it;
+    // false where the row does not count.
+    auto row = [&](std::size_t c, int side, glm::dvec3& e, double& ee) {
+        e = position(neighbour(c, side)) - position(c);
+        ee = glm::dot(e, e);
+        return ee > 0.0 && std::isfinite(0.5 / ee);  // else coincident ends: no direction
+    };
+    struct Sums {
+        glm::dmat3 A{0.0};
+        glm::dvec3 B{0.0};
+        double total = 0.0;
+    };
+    auto addToFit = [&](std::size_t c, std::uint32_t g, Sums& sums) {
+        if (geometry.degenerate(c / 3)) return;  // a face with no plane: its edges say nothing of the surface
+        for (int side = 0; side < 2; ++side) {
+            glm::dvec3 e;
+            double ee;
+            if (!row(c, side, e, ee)) continue;
+            const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
+            const double weight = 0.5 / ee;
+            sums.total += weight * ee;
+            const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
+            const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
+            const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
+            sums.A += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+            sums.B += weight * (y1 * r1 + y2 * r2);
         }
+    };
+    auto solve = [&](std::uint32_t g, const Sums& sums) {
+        if (!(sums.total > 1e-9)) return glm::dmat3(0.0);  // no edge: S = 0, the edge controls follow PN alone
+        const glm::dvec3 abc = glm::inverse(sums.A + 1e-9 * glm::dmat3(1.0)) * sums.B;
+        if (!finite(abc)) return glm::dmat3(0.0);
+        return abc.x * glm::outerProduct(t1[g], t1[g]) +
+               abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+               abc.z * glm::outerProduct(t2[g], t2[g]);
+    };
+    Buffer<glm::dmat3> jacobian(groups);
+    if (grouped) {
         forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t g = begin; g < end; ++g) {
-                if (!(total[g] > 1e-9)) continue;  // no edge: S = 0, the edge controls follow PN alone
-                const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g];
-                if (!finite(abc)) continue;
-                jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
-                              abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
-                              abc.z * glm::outerProduct(t2[g], t2[g]);
+            for (auto g = std::uint32_t(begin); g < end; ++g) {
+                Sums sums;
+                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) addToFit(groupCorners[i], g, sums);
+                jacobian[g] = solve(g, sums);
             }
         });
+    } else {
+        Buffer<Sums> sums(groups, Sums{});
+        for (std::size_t c = 0; c < cornerCount; ++c) addToFit(c, groupOf(c), sums[groupOf(c)]);
+        for (auto g = std::uint32_t(0); g < groups; ++g) jacobian[g] = solve(g, sums[g]);
     }
+    Buffer<glm::dvec3>().swap(t1);  // the fit's alone
+    Buffer<glm::dvec3>().swap(t2);
 
-    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|. The rows'
-    // squares in parallel (-1: the row does not count), their sums per group on one thread, in
-    // corner order (order-dependent in floating point).
-    Buffer<double> residual(groups, 0.0);
-    {
-        Buffer<double> rowSquare(2 * cornerCount, -1.0);
-        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t c = begin; c < end; ++c) {
-                if (geometry.degenerate(c / 3)) continue;  // as in the fit
-                for (int side = 0; side < 2; ++side) {
-                    const glm::dvec3 e = position(neighbour(c, side)) - position(c);
-                    const double ee = glm::dot(e, e);
-                    if (!(ee > 0.0) || !std::isfinite(0.5 / ee)) continue;
-                    const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
-                    const double l = glm::length(d);
-                    if (!(l > kCubicSmallestStep)) continue;
-                    const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
-                    if (std::isfinite(rho)) rowSquare[2 * c + std::size_t(side)] = rho * rho;
+    // Each group's fit residual: the root mean square over its edges of |S e - d| / |d|.
+    auto rowSquare = [&](std::size_t c, int side) {  // -1: the row does not count
+        glm::dvec3 e;
+        double ee;
+        if (!row(c, side, e, ee)) return -1.0;
+        const glm::dvec3& d = pnStep[2 * c + std::size_t(side)];
+        const double l = glm::length(d);
+        if (!(l > kCubicSmallestStep)) return -1.0;
+        const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
+        return std::isfinite(rho) ? rho * rho : -1.0;
+    };
+    Buffer<double> residual(groups);
+    auto rms = [](double squares, std::uint32_t rows) { return rows ? std::sqrt(squares / double(rows)) : 0.0; };
+    if (grouped) {
+        forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (auto g = std::uint32_t(begin); g < end; ++g) {
+                double squares = 0.0;
+                std::uint32_t rows = 0;
+                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) {
+                    const std::uint32_t c = groupCorners[i];
+                    if (geometry.degenerate(c / 3)) continue;  // as in the fit
+                    for (int side = 0; side < 2; ++side)
+                        if (const double square = rowSquare(c, side); square >= 0.0) {
+                            squares += square;
+                            ++rows;
+                        }
                 }
+                residual[g] = rms(squares, rows);
             }
         });
+        Buffer<std::uint32_t>().swap(groupCorners);
+        Buffer<std::uint32_t>().swap(groupStart);
+    } else {
         Buffer<double> squares(groups, 0.0);
         Buffer<std::uint32_t> rows(groups, 0);
-        for (std::size_t c = 0; c < cornerCount; ++c)
-            for (int side = 0; side < 2; ++side) {
-                const double square = rowSquare[2 * c + std::size_t(side)];
-                if (!(square >= 0.0)) continue;
-                const std::uint32_t g = groupOf(c);
-                squares[g] += square;
-                ++rows[g];
-            }
-        for (std::size_t g = 0; g < groups; ++g) residual[g] = rows[g] ? std::sqrt(squares[g] / double(rows[g])) : 0.0;
+        for (std::size_t c = 0; c < cornerCount; ++c) {
+            if (geometry.degenerate(c / 3)) continue;
+            for (int side = 0; side < 2; ++side)
+                if (const double square = rowSquare(c, side); square >= 0.0) {
+                    squares[groupOf(c)] += square;
+                    ++rows[groupOf(c)];
+                }
+        }
+        for (std::size_t g = 0; g < groups; ++g) residual[g] = rms(squares[g], rows[g]);
     }
     // The larger residual of an edge's two ends (the gates' rho, the same from either face).
     auto edgeResidual = [&](std::size_t a, std::size_t b) { return std::max(residual[groupOf(a)], residual[groupOf(b)]); };
 
     CubicControls out;
     // The edge controls: n + (S e (in n's tangent plane) + d) / 6, half the fit's step and half PN's,
-    // then both controls of the edge moved by the same vector, toward PN's midpoint.
-    out.edge.assign(2 * cornerCount, glm::dvec3(0.0));
+    // then both controls of the edge moved by the same vector, toward PN's midpoint. Computed by
+    // the half-edges that are not the higher of a joined edge, numbered in half-edge order.
     struct Step {
         glm::dvec3 pn, tangent;  // PN's step d and the fit's S e in n's tangent plane, both bounded
     };
@@ -277,27 +325,35 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         return Step{limited(pnStep[2 * from + std::size_t(side)], kCubicLargestStep),
                     limited(je - glm::dot(je, n) * n, kCubicLargestStep)};
     };
-    // Two passes: the half-edges that compute, then those that copy the lower half-edge's.
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+    auto computes = [&](std::size_t c) { return joined[c] == kNone || joined[c] > c; };
+    const Buffer<std::uint32_t> pairsBefore = keptBeforeChunks(threads, cornerCount, computes);
+    out.edgePairs.resize(2 * std::size_t(pairsBefore.back()));
+    out.pairOf.resize(cornerCount);
+    out.reversed.resize(cornerCount);
+    // Two passes: the half-edges that compute, then those that read the lower half-edge's pair.
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t pair = pairsBefore[chunk];
         for (std::size_t c = begin; c < end; ++c) {
-            if (const std::uint32_t other = joined[c]; other != kNone && other < c) continue;
+            if (!computes(c)) continue;
             const std::size_t next = nextCorner(std::uint32_t(c));
             const Step a = step(c, 0), b = step(next, 1);  // next's previous is c
             // The shift that makes the sum of the two steps PN's (the edge's midpoint PN's), gated.
             const glm::dvec3 shift = cubicGate(edgeResidual(c, next), kCubicMidpointGate) *
                                      ((a.pn - a.tangent) + (b.pn - b.tangent)) / 12.0;
-            out.edge[2 * c] = (0.5 * a.tangent + 0.5 * a.pn) / 3.0 + shift;
-            out.edge[2 * c + 1] = (0.5 * b.tangent + 0.5 * b.pn) / 3.0 + shift;
+            out.edgePairs[2 * std::size_t(pair)] = (0.5 * a.tangent + 0.5 * a.pn) / 3.0 + shift;
+            out.edgePairs[2 * std::size_t(pair) + 1] = (0.5 * b.tangent + 0.5 * b.pn) / 3.0 + shift;
+            out.pairOf[c] = pair++;
+            out.reversed[c] = 0;
         }
     });
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {
-            const std::uint32_t other = joined[c];
-            if (other == kNone || !(other < c)) continue;
-            out.edge[2 * c] = out.edge[2 * std::size_t(other) + 1];  // the lower half-edge's, in this direction
-            out.edge[2 * c + 1] = out.edge[2 * std::size_t(other)];
+            if (computes(c)) continue;
+            out.pairOf[c] = out.pairOf[joined[c]];  // the lower half-edge's, the other way round
+            out.reversed[c] = 1;
         }
     });
+    Buffer<glm::dvec3>().swap(pnStep);  // the edge controls were its last reader: freed before the correction's array
 
     // The centre rule's fade: the largest angle between the face's corner normals.
     out.centre.resize(faceCount);
@@ -320,8 +376,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             q.c[std::size_t(k)] = n[k];
         }
         for (int k = 0; k < 3; ++k) {
-            edge[2 * k] = n[k] + out.edge[2 * (3 * f + k)];
-            edge[2 * k + 1] = n[(k + 1) % 3] + out.edge[2 * (3 * f + k) + 1];
+            edge[2 * k] = n[k] + out.edge(3 * f + std::size_t(k), 0);
+            edge[2 * k + 1] = n[(k + 1) % 3] + out.edge(3 * f + std::size_t(k), 1);
         }
         // Edge k's controls in the exponent table's order: (2,1,0) (1,2,0) (0,2,1) (0,1,2) (1,0,2) (2,0,1).
         q.c[3] = edge[0];
@@ -359,7 +415,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double height = glm::length(glm::cross(chord, p[(k + 2) % 3] - p[k])) / glm::length(chord);
         return height > 0.0 && std::isfinite(height) ? height : 0.0;
     };
-    out.correction.assign(3 * cornerCount, glm::dvec3(0.0));
+    parallelFill(threads, out.correction, 3 * cornerCount, glm::dvec3(0.0));
     // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
     // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
     // face computed its own side.
