@@ -153,14 +153,6 @@ BSNORMAL_TARGET glm::vec3 phongKernelAvx2(const void* records, const FieldStorag
     return phongAvx2(static_cast<const PhongFace*>(records)[face], s->vertexNormals.data(), *s, face, uv);
 }
 
-// Two consecutive int16 triples at p (p[0..2], p[3..5]) as floats, one per 128-bit half (lane 3
-// of each: a neighbouring int16, finite): one 16-byte widening load and a lane shuffle instead of
-// two loads, widenings and conversions. The load reads p[0..7]: callers keep that in the record.
-BSNORMAL_TARGET inline __m256 int16x3x2Avx2(const std::int16_t* p) {
-    const __m256i words = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
-    return _mm256_cvtepi32_ps(_mm256_permutevar8x32_epi32(words, _mm256_setr_epi32(0, 1, 2, 3, 3, 4, 5, 6)));
-}
-
 template <int lane>
 BSNORMAL_TARGET inline __m256 broadcastPair(__m256 v) {
     return _mm256_permute_ps(v, _MM_SHUFFLE(lane, lane, lane, lane));
@@ -181,11 +173,14 @@ BSNORMAL_TARGET inline __m256 tripleWeights(__m256 pair) {
     return _mm256_permutevar8x32_ps(pair, _mm256_setr_epi32(k, k, k, 4 + k, 4 + k, 4 + k, k, k));
 }
 
-// Lanes 0-2 of `sums` plus lanes 3-5, in lanes 0-2.
-BSNORMAL_TARGET inline __m128 tripleSum(__m256 sums) {
-    const __m256 high = _mm256_permutevar8x32_ps(sums, _mm256_setr_epi32(3, 4, 5, 6, 7, 7, 7, 7));
-    return _mm_add_ps(_mm256_castps256_ps128(sums), _mm256_castps256_ps128(high));
+// Lanes 0-2 of int16x8Avx2's layout, and lanes 3-5 moved to lanes 0-2.
+BSNORMAL_TARGET inline __m128 tripleLow(__m256 v) { return _mm256_castps256_ps128(v); }
+BSNORMAL_TARGET inline __m128 tripleHigh(__m256 v) {
+    return _mm256_castps256_ps128(_mm256_permutevar8x32_ps(v, _mm256_setr_epi32(3, 4, 5, 6, 7, 7, 7, 7)));
 }
+
+// Lanes 0-2 of `sums` plus lanes 3-5, in lanes 0-2.
+BSNORMAL_TARGET inline __m128 tripleSum(__m256 sums) { return _mm_add_ps(tripleLow(sums), tripleHigh(sums)); }
 
 // finishAvx2's normalization with the squared length summed as _mm_dp_ps(n, n, 0x7f) sums it,
 // ((x x + y y) + z z), hence the same bits, in fewer operations than a dot-product instruction.
@@ -241,6 +236,23 @@ BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStora
     return _mm_fmadd_ps(_mm_set1_ps(s.edgeScale), tripleSum(offsets), normals);
 }
 
+// The correction's stored values of each edge k weighted by its Lagrange weights (lane k of l0,
+// l1, l2): at t = 0 and 1/2 in lanes 0-2 and 3-5 of at01 (int16x8Avx2's layout), at t = 1 in at1.
+struct CorrectionSums {
+    __m256 at01;
+    __m128 at1;
+};
+BSNORMAL_TARGET inline CorrectionSums correctionSumsAvx2(const CubicFace& r, __m128 l0, __m128 l1, __m128 l2) {
+    const __m256 l01 = _mm256_set_m128(l1, l0);
+    __m256 at01 = _mm256_mul_ps(tripleWeights<0>(l01), int16x8Avx2(r.correction[0][0]));
+    __m128 at1 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
+    at01 = _mm256_fmadd_ps(tripleWeights<1>(l01), int16x8Avx2(r.correction[1][0]), at01);
+    at1 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), at1);
+    at01 = _mm256_fmadd_ps(tripleWeights<2>(l01), int16x8Avx2(r.correction[2][0]), at01);
+    at1 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), at1);
+    return {at01, at1};
+}
+
 // N plus cubicBlendScalar's correction as it writes it, with its divisions (dividedCubicAvx2).
 BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n, __m128 x, __m128 next) noexcept {
     const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
@@ -262,15 +274,8 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     const __m128 l0 = _mm_mul_ps(weight, _mm_mul_ps(rest, _mm_fnmadd_ps(two, t, one)));
     const __m128 l1 = _mm_mul_ps(weight, _mm_mul_ps(_mm_set1_ps(4.0f), _mm_mul_ps(t, rest)));
     const __m128 l2 = _mm_mul_ps(weight, _mm_mul_ps(t, _mm_fmsub_ps(two, t, one)));
-    const __m256 l01 = _mm256_set_m128(l1, l0);
-    __m256 e01 = _mm256_mul_ps(broadcastPair<0>(l01), int16x3x2Avx2(r.correction[0][0]));
-    __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
-    e01 = _mm256_fmadd_ps(broadcastPair<1>(l01), int16x3x2Avx2(r.correction[1][0]), e01);
-    e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
-    e01 = _mm256_fmadd_ps(broadcastPair<2>(l01), int16x3x2Avx2(r.correction[2][0]), e01);
-    e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
-    const __m128 e = _mm_add_ps(_mm256_castps256_ps128(e01), _mm_add_ps(_mm256_extractf128_ps(e01, 1), e2));
-    return _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), e, n);
+    const CorrectionSums e = correctionSumsAvx2(r, l0, l1, l2);
+    return _mm_fmadd_ps(_mm_set1_ps(r.correctionScale()), _mm_add_ps(tripleLow(e.at01), _mm_add_ps(tripleHigh(e.at01), e.at1)), n);
 }
 
 // The kernel with cubicBlendScalar's correction as it writes it, with its divisions: t_k =
@@ -320,15 +325,8 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     const __m128 l0 = _mm_mul_ps(c, _mm_mul_ps(x, difference));
     const __m128 l1 = _mm_mul_ps(c, _mm_mul_ps(_mm_set1_ps(4.0f), products));
     const __m128 l2 = _mm_mul_ps(c, _mm_mul_ps(next, _mm_sub_ps(next, x)));
-    // Lanes 0-2: the values at t = 0 times l0; lanes 3-5: at t = 1/2 times l1.
-    const __m256 l01 = _mm256_set_m128(l1, l0);
-    __m256 e01 = _mm256_mul_ps(tripleWeights<0>(l01), int16x8Avx2(r.correction[0][0]));
-    __m128 e2 = _mm_mul_ps(broadcastAvx2<0>(l2), int16x3Avx2(r.correction[0][2]));
-    e01 = _mm256_fmadd_ps(tripleWeights<1>(l01), int16x8Avx2(r.correction[1][0]), e01);
-    e2 = _mm_fmadd_ps(broadcastAvx2<1>(l2), int16x3Avx2(r.correction[1][2]), e2);
-    e01 = _mm256_fmadd_ps(tripleWeights<2>(l01), int16x8Avx2(r.correction[2][0]), e01);
-    e2 = _mm_fmadd_ps(broadcastAvx2<2>(l2), int16x3Avx2(r.correction[2][2]), e2);
-    const __m128 scaled = _mm_add_ps(tripleSum(e01), _mm_add_ps(e2, _mm_mul_ps(scale, n)));
+    const CorrectionSums e = correctionSumsAvx2(r, l0, l1, l2);
+    const __m128 scaled = _mm_add_ps(tripleSum(e.at01), _mm_add_ps(e.at1, _mm_mul_ps(scale, n)));
     return toVec3(unitAvx2(scaled));
 }
 
