@@ -14,6 +14,7 @@
 
 #include "benchmark_meshes.hpp"
 #include "metrics.hpp"
+#include "replace_new.hpp"
 #include "surfaces.hpp"
 
 #ifdef BSNORMAL_BENCH_LOOP
@@ -55,25 +56,25 @@ void counted(void* p) {
     }
 }
 
-void* allocate(std::size_t size) {
-    void* p = std::malloc(size == 0 ? 1 : size);
-    if (!p) throw std::bad_alloc();
-    counted(p);
+}  // namespace
+
+// The program's operator new and delete (replace_new.hpp) come here: malloc's usable size counted.
+void* countedAllocate(std::size_t size, std::size_t alignment) noexcept {
+    size = std::max<std::size_t>(size, 1);
+    void* p = alignment <= alignof(std::max_align_t)
+                  ? std::malloc(size)
+                  : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+    if (p) counted(p);
     return p;
 }
 
-void* allocateAligned(std::size_t size, std::size_t alignment) {
-    void* p = std::aligned_alloc(alignment, (std::max<std::size_t>(size, 1) + alignment - 1) / alignment * alignment);
-    if (!p) throw std::bad_alloc();
-    counted(p);
-    return p;
-}
-
-void release(void* p) noexcept {
+void countedRelease(void* p) noexcept {
     if (!p) return;
     gCurrent.fetch_sub(malloc_usable_size(p), std::memory_order_relaxed);
     std::free(p);
 }
+
+namespace {
 
 // Heap held now; and the peak since the last call of resetPeak.
 std::size_t heapNow() { return gCurrent.load(); }
@@ -81,19 +82,6 @@ void resetPeak() { gPeak.store(gCurrent.load()); }
 std::size_t peakSinceReset() { return gPeak.load(); }
 
 }  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, std::align_val_t a) { return allocateAligned(size, std::size_t(a)); }
-void* operator new[](std::size_t size, std::align_val_t a) { return allocateAligned(size, std::size_t(a)); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
 
 using namespace bsnormal;
 using namespace bsnormal::bench;

@@ -4,6 +4,7 @@
 // can disturb a count. Its own program: ThreadSanitizer defines these operators itself, and the
 // concurrency tests run under it.
 
+#include "replace_new.hpp"
 #include "surfaces.hpp"
 #include "test_support.hpp"
 
@@ -24,16 +25,16 @@ thread_local std::size_t tAllocations = 0;
 thread_local std::int64_t tBytes = 0, tPeakBytes = 0;
 }  // namespace
 
-// Every replaceable allocation function ([new.delete]) is replaced, so that a sanitizer's own
-// versions never pair with these: the ordinary, array, aligned and nothrow forms all count. Each
-// block starts kHeader bytes (or its alignment, if larger) after what malloc returned, and keeps
-// the size asked for and that start just before it: the bytes counted are the ones asked for, not
-// malloc's rounding or an aligned block's slack.
+// The program's operator new and delete (replace_new.hpp) come here. Each block starts kHeader
+// bytes (or its alignment, if larger) after what malloc returned, and keeps the size asked for and
+// that start just before it: the bytes counted are the ones asked for, not malloc's rounding or an
+// aligned block's slack.
 namespace {
 constexpr std::size_t kHeader = 2 * sizeof(std::size_t);
 static_assert(kHeader <= alignof(std::max_align_t));
+}  // namespace
 
-void* allocate(std::size_t size, std::size_t align) {
+void* countedAllocate(std::size_t size, std::size_t align) noexcept {
     ++tAllocations;
     size = size == 0 ? 1 : size;
     const std::size_t offset = std::max(align, kHeader);
@@ -47,11 +48,7 @@ void* allocate(std::size_t size, std::size_t align) {
     tPeakBytes = std::max(tPeakBytes, tBytes);
     return p;
 }
-void* allocateOrThrow(std::size_t size, std::size_t align) {
-    if (void* p = allocate(size, align)) return p;
-    throw std::bad_alloc();
-}
-void release(void* p) noexcept {
+void countedRelease(void* p) noexcept {
     if (!p) return;
     std::size_t size;
     void* base;
@@ -60,28 +57,6 @@ void release(void* p) noexcept {
     tBytes -= std::int64_t(size);
     std::free(base);
 }
-}  // namespace
-
-void* operator new(std::size_t size) { return allocateOrThrow(size, 0); }
-void* operator new[](std::size_t size) { return allocateOrThrow(size, 0); }
-void* operator new(std::size_t size, std::align_val_t a) { return allocateOrThrow(size, std::size_t(a)); }
-void* operator new[](std::size_t size, std::align_val_t a) { return allocateOrThrow(size, std::size_t(a)); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size, 0); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size, 0); }
-void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate(size, std::size_t(a)); }
-void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return allocate(size, std::size_t(a)); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
 
 using namespace bsnormal;
 
