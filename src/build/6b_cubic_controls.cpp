@@ -14,7 +14,6 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
-#include <numeric>
 
 namespace bsnormal::detail {
 namespace {
@@ -143,7 +142,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                                    const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads) {
     // The loops whose every item writes its own elements run in parallel, the fit's and the
-    // residual's sums per group too (below); the groups' sort on one thread.
+    // residual's sums per group too (below), and the grouping of the fans.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
     // Read from the fans where needed, not copied: a per-corner array would be 72 bytes a face of
@@ -152,24 +151,52 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // Groups: one vertex with one normal. A fan is one; fans of a vertex that got the same normal
     // (supplied normals across a crease) share one, so that the fit sees all their edges.
+    // Numbered in the order of (vertex, normal's float bits), the order a sort of the fans by
+    // that key gives: the fans grouped by vertex (a stable counting sort, in parallel), then each
+    // vertex's few fans sorted by their normal's bits, ranges of vertices in parallel, each
+    // numbering its groups from the count of the ranges before it (integer sums: the same numbers
+    // for any thread count; and no sum depends on a group's number, only on its corners).
     Buffer<std::uint32_t> groupOfFan(fans.count());
     Buffer<glm::dvec3> groupNormal;
     {
-        auto key = [&](std::uint32_t fan) {
+        auto bits = [&](std::uint32_t fan) {
             const glm::vec3 n(fans.normal[fan]);
-            std::array<std::uint32_t, 4> k{fans.vertexOfFan[fan], 0, 0, 0};
-            std::memcpy(&k[1], &n.x, 4);
-            std::memcpy(&k[2], &n.y, 4);
-            std::memcpy(&k[3], &n.z, 4);
+            std::array<std::uint32_t, 3> k{};
+            std::memcpy(&k[0], &n.x, 4);
+            std::memcpy(&k[1], &n.y, 4);
+            std::memcpy(&k[2], &n.z, 4);
             return k;
         };
-        Buffer<std::uint32_t> order(fans.count());
-        std::iota(order.begin(), order.end(), 0u);
-        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-        for (std::size_t i = 0; i < order.size(); ++i) {
-            if (i == 0 || key(order[i]) != key(order[i - 1])) groupNormal.push_back(roundedToFloat(fans.normal[order[i]]));
-            groupOfFan[order[i]] = std::uint32_t(groupNormal.size() - 1);
-        }
+        const std::size_t vertexCount = positions.size();
+        Buffer<std::uint32_t> fanStart;
+        Buffer<std::uint32_t> byVertex = groupByKey(
+            threads, fans.count(), vertexCount, [&](std::uint32_t fan) { return fans.vertexOfFan[fan]; }, fanStart);
+        const std::size_t ranges = chunkCount(threads, vertexCount);
+        Buffer<std::uint32_t> before(ranges + 1, 0);
+        forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+            std::uint32_t count = 0;
+            for (std::size_t v = begin; v < end; ++v) {
+                const auto first = byVertex.begin() + std::ptrdiff_t(fanStart[v]),
+                           last = byVertex.begin() + std::ptrdiff_t(fanStart[v + 1]);
+                if (last - first > 1)
+                    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return bits(a) < bits(b); });
+                for (auto i = first; i != last; ++i) count += (i == first || bits(*i) != bits(*(i - 1))) ? 1u : 0u;
+            }
+            before[range + 1] = count;
+        });
+        for (std::size_t i = 1; i <= ranges; ++i) before[i] += before[i - 1];
+        groupNormal.resize(before[ranges]);
+        forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+            std::uint32_t group = before[range];
+            for (std::size_t v = begin; v < end; ++v) {
+                const auto first = byVertex.begin() + std::ptrdiff_t(fanStart[v]),
+                           last = byVertex.begin() + std::ptrdiff_t(fanStart[v + 1]);
+                for (auto i = first; i != last; ++i) {
+                    if (i == first || bits(*i) != bits(*(i - 1))) groupNormal[group++] = roundedToFloat(fans.normal[*i]);
+                    groupOfFan[*i] = group - 1;
+                }
+            }
+        });
     }
     auto groupOf = [&](std::size_t corner) { return groupOfFan[fans.fanOfCorner[corner]]; };
 
@@ -195,12 +222,14 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // d = 2 (m - n) along it, weights 1 / (2 |e|^2) (each face gives both its edges at the corner).
     const std::size_t groups = groupNormal.size();
     Buffer<glm::dvec3> t1(groups), t2(groups);
-    for (std::size_t g = 0; g < groups; ++g) {
-        const glm::dvec3& n = groupNormal[g];
-        const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-        t1[g] = glm::normalize(glm::cross(n, helper));
-        t2[g] = glm::cross(n, t1[g]);
-    }
+    forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t g = begin; g < end; ++g) {
+            const glm::dvec3& n = groupNormal[g];
+            const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+            t1[g] = glm::normalize(glm::cross(n, helper));
+            t2[g] = glm::cross(n, t1[g]);
+        }
+    });
     // The fit's and the residual's sums per group are order-dependent in floating point: each
     // group adds its corners in increasing order. On one thread that is one loop over the corners;
     // on several the corners are grouped by group first (a stable counting sort keeps each group's
