@@ -142,7 +142,9 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                                    const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
                                    unsigned threads) {
     // The loops whose every item writes its own elements run in parallel, the fit's and the
-    // residual's sums per group too (below), and the grouping of the fans.
+    // residual's sums per group too (below), and the grouping of the fans. The costliest loops (PN's
+    // steps, the fit, the residual, the correction) take blocks in turn (forEachBlock), not
+    // halves: a thread that meets more fresh pages, or shares its core, leaves blocks to the other.
     const std::size_t faceCount = triangles.size(), cornerCount = 3 * faceCount;
     auto position = [&](std::size_t corner) { return glm::dvec3(positions[vertexAt(triangles, std::uint32_t(corner))]); };
     // Read from the fans where needed, not copied: a per-corner array would be 72 bytes a face of
@@ -207,7 +209,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         return side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
     };
     Buffer<glm::dvec3> pnStep(2 * cornerCount);
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+    forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {
             const glm::dvec3 n = normal(c);
             for (int side = 0; side < 2; ++side) {
@@ -277,7 +279,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     };
     Buffer<glm::dmat3> jacobian(groups);
     if (grouped) {
-        forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+        forEachBlock(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (auto g = std::uint32_t(begin); g < end; ++g) {
                 Sums sums;
                 for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) addToFit(groupCorners[i], g, sums);
@@ -306,7 +308,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     Buffer<double> residual(groups);
     auto rms = [](double squares, std::uint32_t rows) { return rows ? std::sqrt(squares / double(rows)) : 0.0; };
     if (grouped) {
-        forEachChunk(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
+        forEachBlock(threads, groups, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (auto g = std::uint32_t(begin); g < end; ++g) {
                 double squares = 0.0;
                 std::uint32_t rows = 0;
@@ -448,7 +450,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
     // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
     // face computed its own side.
-    forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+    forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
             if (geometry.degenerate(f)) continue;
             glm::dvec3 pf[3];

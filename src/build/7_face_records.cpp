@@ -38,11 +38,12 @@ void setIndices(std::uint32_t out[3], const Fans& fans, std::size_t face) {
     for (int k = 0; k < 3; ++k) out[k] = fans.fanOfCorner[3 * face + k];
 }
 
-// The faces on the clamping path, found chunk by chunk in parallel and joined in chunk order:
-// increasing, as FieldStorage::clampNormal's search needs, and the same for any thread count.
+// The faces on the clamping path, found chunk by chunk (or block by block) in parallel and joined
+// in chunk order: increasing, as FieldStorage::clampNormal's search needs, and the same for any
+// thread count. One list per chunk (chunkCount) or block (blockCount).
 class ClampedFaces {
 public:
-    ClampedFaces(unsigned threads, std::size_t faceCount) : lists_(chunkCount(threads, faceCount)) {}
+    explicit ClampedFaces(std::size_t lists) : lists_(lists) {}
 
     // Marks the face for the clamping path: its flag (Phong: the clamp bit), and its entry in the list.
     void mark(std::size_t chunk, PhongFace& record, std::size_t face) {
@@ -162,7 +163,7 @@ void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsig
 void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads) {
     copyFanNormals(storage, fans, threads);
     storage.phong.resize(storage.faceCount);
-    ClampedFaces clamped(threads, storage.faceCount);
+    ClampedFaces clamped(chunkCount(threads, storage.faceCount));
     forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
             PhongFace& r = storage.phong[f];
@@ -178,7 +179,7 @@ void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
                     std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
                     unsigned threads) {
     storage.pn.resize(storage.faceCount);
-    ClampedFaces clamped(threads, storage.faceCount);
+    ClampedFaces clamped(chunkCount(threads, storage.faceCount));
     forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
             PNFace& r = storage.pn[f];
@@ -215,7 +216,7 @@ void buildBSplineRecords(FieldStorage& storage, const Fans& fans, const FaceGeom
     storage.skewScale = float(largestSkew / double(kInt8Max));
 
     storage.bspline.resize(storage.faceCount);
-    ClampedFaces clamped(threads, storage.faceCount);
+    ClampedFaces clamped(chunkCount(threads, storage.faceCount));
     forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
             BSplineFace& r = storage.bspline[f];
@@ -253,8 +254,10 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
     storage.edgeScale = float(largestEdge / double(kInt16Max));
 
     storage.cubic.resize(storage.faceCount);
-    ClampedFaces clamped(threads, storage.faceCount);
-    forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+    // Blocks taken in turn, not halves: a face's hemisphere test costs from one to 85 parts' worth,
+    // so the halves of a mesh can differ by much.
+    ClampedFaces clamped(blockCount(threads, storage.faceCount));
+    forEachBlock(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
             CubicFace& r = storage.cubic[f];
             const glm::dvec3& ng = geometry.normal[f];

@@ -8,6 +8,7 @@
 #include "common/buffer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -62,6 +63,47 @@ void forEachChunk(unsigned threads, std::size_t count, Body&& body, std::size_t 
     }
     run(0);
     for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+/// Blocks per thread of forEachBlock: enough that a thread slowed down (by page faults its half
+/// met and the other's did not, by faces that cost more, or by another process on its core)
+/// leaves its remaining blocks to the others.
+inline constexpr std::size_t kBlocksPerThread = 16;
+
+/// How many blocks forEachBlock cuts `count` items into for `threads` threads (at least 1; 1
+/// where forEachChunk would run one chunk).
+inline std::size_t blockCount(unsigned threads, std::size_t count) {
+    if (chunkCount(threads, count) == 1) return 1;
+    return std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(threads) * kBlocksPerThread, count / kParallelGrain));
+}
+
+/// Calls body(begin, end, block) for the blockCount(threads, count) contiguous blocks of
+/// [0, count), numbered in order, on chunkCount(threads, count) threads (the calling one among
+/// them) that each take the next block not yet taken until none is left. Which thread runs a
+/// block depends on timing, so a body must not depend on it: it writes its own items, and what
+/// blocks combine is combined in block order (a list per block). An exception thrown by a block
+/// is rethrown here (the lowest block's) after every thread has joined.
+template <class Body>
+void forEachBlock(unsigned threads, std::size_t count, Body&& body) {
+    const std::size_t blocks = blockCount(threads, count);
+    if (blocks == 1) {
+        body(std::size_t(0), count, std::size_t(0));
+        return;
+    }
+    std::vector<std::exception_ptr> errors(blocks);
+    std::atomic<std::size_t> next{0};
+    forEachChunk(threads, count, [&](std::size_t, std::size_t, std::size_t) {
+        for (std::size_t b = next.fetch_add(1, std::memory_order_relaxed); b < blocks;
+             b = next.fetch_add(1, std::memory_order_relaxed)) {
+            try {
+                body(chunkBegin(count, b, blocks), chunkBegin(count, b + 1, blocks), b);
+            } catch (...) {
+                errors[b] = std::current_exception();
+            }
+        }
+    });
     for (const std::exception_ptr& e : errors)
         if (e) std::rethrow_exception(e);
 }
