@@ -15,7 +15,7 @@ enum class Method : std::uint8_t {
     Flat,     ///< the face's geometric normal: faceted
     Phong,    ///< normalized linear blend of the three vertex normals: continuous, not smooth
     /// Phong plus a uniform cubic B-spline detail along each edge (the seed paper's method):
-    /// exact wherever Phong is, 64 bytes per face, about 0.3 to 0.4 times Cubic's time per hit
+    /// exact wherever Phong is, 64 bytes per face, about half Cubic's time per hit
     /// and a build about 3 times faster; on coarse real meshes about Phong's smoothness, and PN's
     /// accuracy or worse.
     BSpline,
