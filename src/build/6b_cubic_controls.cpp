@@ -305,6 +305,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double rho = glm::length(jacobian[groupOf(c)] * e - d) / l;
         return std::isfinite(rho) ? rho * rho : -1.0;
     };
+    // Corner c's rows that count, added to its group's sums (in the fit's order: sides 0, 1).
+    auto addToResidual = [&](std::size_t c, double& squares, std::uint32_t& rows) {
+        if (geometry.degenerate(c / 3)) return;  // as in the fit
+        for (int side = 0; side < 2; ++side)
+            if (const double square = rowSquare(c, side); square >= 0.0) {
+                squares += square;
+                ++rows;
+            }
+    };
     Buffer<double> residual(groups);
     auto rms = [](double squares, std::uint32_t rows) { return rows ? std::sqrt(squares / double(rows)) : 0.0; };
     if (grouped) {
@@ -312,15 +321,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             for (auto g = std::uint32_t(begin); g < end; ++g) {
                 double squares = 0.0;
                 std::uint32_t rows = 0;
-                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) {
-                    const std::uint32_t c = groupCorners[i];
-                    if (geometry.degenerate(c / 3)) continue;  // as in the fit
-                    for (int side = 0; side < 2; ++side)
-                        if (const double square = rowSquare(c, side); square >= 0.0) {
-                            squares += square;
-                            ++rows;
-                        }
-                }
+                for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i) addToResidual(groupCorners[i], squares, rows);
                 residual[g] = rms(squares, rows);
             }
         });
@@ -329,14 +330,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     } else {
         Buffer<double> squares(groups, 0.0);
         Buffer<std::uint32_t> rows(groups, 0);
-        for (std::size_t c = 0; c < cornerCount; ++c) {
-            if (geometry.degenerate(c / 3)) continue;
-            for (int side = 0; side < 2; ++side)
-                if (const double square = rowSquare(c, side); square >= 0.0) {
-                    squares[groupOf(c)] += square;
-                    ++rows[groupOf(c)];
-                }
-        }
+        for (std::size_t c = 0; c < cornerCount; ++c) addToResidual(c, squares[groupOf(c)], rows[groupOf(c)]);
         for (std::size_t g = 0; g < groups; ++g) residual[g] = rms(squares[g], rows[g]);
     }
     // The larger residual of an edge's two ends (the gates' rho, the same from either face).
