@@ -210,6 +210,48 @@ void BM_Refit(benchmark::State& state, Method method) {
     state.counters["refit_per_build"] = refitSeconds / buildSeconds;
 }
 
+// The speed-up of all threads over one, like against like: each iteration builds the same mesh
+// with one thread and with all, in turn (which goes first alternates), in one process and heap,
+// after one untimed build of each; manual time is the all-threads build's, one_thread_ms and
+// all_threads_ms the means, speed_up the ratio of the sums. BM_ScaleBuild's rows of one and all
+// threads are separate runs: at 1M faces each a single build, whichever ran first paying for the
+// heap's fresh pages, and a change of the machine's load between them moves one and not the other.
+// Args: layout, faces.
+void BM_SpeedUp(benchmark::State& state, Method method) {
+    const Mesh& mesh = meshFor(Layout(state.range(0)), std::size_t(state.range(1)));
+    Options one{method}, all{method};
+    one.threads = 1;
+    all.threads = 0;
+    benchmark::DoNotOptimize(NormalField::build(mesh.view(), one));
+    benchmark::DoNotOptimize(NormalField::build(mesh.view(), all));
+    const auto timed = [&](const Options& options) {
+        const auto start = std::chrono::steady_clock::now();
+        {
+            NormalField field = NormalField::build(mesh.view(), options);
+            benchmark::DoNotOptimize(field);
+        }
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    double oneSeconds = 0.0, allSeconds = 0.0;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        double seconds = 0.0;
+        if (i++ % 2 == 0) {
+            oneSeconds += timed(one);
+            seconds = timed(all);
+        } else {
+            seconds = timed(all);
+            oneSeconds += timed(one);
+        }
+        allSeconds += seconds;
+        state.SetIterationTime(seconds);
+    }
+    countFaces(state, mesh);
+    state.counters["one_thread_ms"] = 1e3 * oneSeconds / double(state.iterations());
+    state.counters["all_threads_ms"] = 1e3 * allSeconds / double(state.iterations());
+    state.counters["speed_up"] = oneSeconds / allSeconds;
+}
+
 // ---- Embree's BVH build of the same mesh --------------------------------------------------------
 
 #ifdef BSNORMAL_BENCH_EMBREE
@@ -310,6 +352,16 @@ void registerAll(bool with16m) {
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime();
     }
+    // Four pairs a repetition (1M Cubic: about 15 s with the untimed pair).
+    std::vector<Method> speedUps = {Options{}.method};
+    if (Options{}.method != Method::Phong) speedUps.push_back(Method::Phong);
+    for (const Method m : speedUps)
+        benchmark::RegisterBenchmark(runName("BM_SpeedUp", m).c_str(), BM_SpeedUp, m)
+            ->ArgNames({"layout", "faces"})
+            ->Args({kGrid, 1000000})
+            ->Iterations(4)
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime();
 #ifdef BSNORMAL_BENCH_EMBREE
     benchmark::RegisterBenchmark("BM_EmbreeBVH", BM_EmbreeBVH)
         ->ArgNames({"layout", "faces", "threads"})

@@ -58,6 +58,14 @@ def main():
             return refit["refit_per_build"]
         return ratio(ms(refit), ms(fresh))
 
+    def speed_up(method, faces):
+        # BM_SpeedUp's builds of one and all threads alternate in one loop; an older run's JSON has
+        # none: the ratio of BM_ScaleBuild's two rows (separate runs) then.
+        run = runs.get(("BM_SpeedUp", method, 0, faces, -1, -1))
+        if run:
+            return run["speed_up"], "alternating in one run"
+        return ratio(ms(build(method, 0, faces, 1)), ms(build(method, 0, faces, 0))), "separate runs"
+
     def nspf(run):
         return run["ns_per_face"] * 1e9 if run else None
 
@@ -134,12 +142,11 @@ def main():
                 ok = ok and now <= ref[faces]
         row("Phong build not slower than results.md's figures (1 thread; another run, another load)",
             ", ".join(parts), ok)
-    s = ratio(ms(build(D, 0, 1000000, 1)), ms(build(D, 0, 1000000, 0)))
-    if s is not None:
-        row(f"speed-up >= 1.7x with 2 threads against 1, {D}, 1M faces", f"{s:.2f}x", s >= 1.7)
-    sp = ratio(ms(build("Phong", 0, 1000000, 1)), ms(build("Phong", 0, 1000000, 0)))
-    if sp is not None:
-        w(f"| (the same for Phong) | {sp:.2f}x | {'yes' if sp >= 1.7 else 'no'} |")
+    for method in (D, "Phong"):
+        s, how = speed_up(method, 1000000)
+        if s is not None:
+            target = f"speed-up >= 1.7x with 2 threads against 1, {D}, 1M faces" if method == D else "(the same for Phong)"
+            row(target, f"{s:.2f}x ({how})", s >= 1.7)
     for method in (D, "Phong"):
         run = build(method, 0, 4000000, 1) or build(method, 0, 1000000, 1)
         if run:
@@ -179,7 +186,8 @@ def main():
                 cells.append("-" if run is None else f"{ms(run):.1f} ({nspf(run):.0f})")
             w(f"| {LAYOUTS[layout]} | " + " | ".join(cells) + " |")
         w("")
-    w(f"Ratios of the same run: {D} (the default) / Embree and {D} / Phong (grid).")
+    w(f"Ratios of the same run: {D} (the default) / Embree and {D} / Phong (grid); the speed-ups here are of")
+    w("separate runs of one and all threads (the targets' rows use BM_SpeedUp, alternating the two in one loop).")
     w("")
     w(f"| faces | {D}/Embree 1 thread | {D}/Embree all | {D}/Phong 1 thread | speed-up {D} 1 -> all | speed-up Phong |")
     w("|---|---|---|---|---|---|")
@@ -193,6 +201,17 @@ def main():
     w("")
     w("![ns per face against faces](scale/ns_per_face.png)")
     w("")
+    speedups = sorted(k for k in runs if k[0] == "BM_SpeedUp")
+    if speedups:
+        w("BM_SpeedUp: builds of one thread and of all threads in turn in one loop (which goes first")
+        w("alternating), one process and heap, after an untimed build of each; means of the loop's builds.")
+        w("")
+        w("| method | faces | 1 thread ms | all threads ms | speed-up |")
+        w("|---|---|---|---|---|")
+        for key in speedups:
+            run = runs[key]
+            w(f"| {key[1]} | {key[3]} | {run['one_thread_ms']:.1f} | {run['all_threads_ms']:.1f} | {run['speed_up']:.2f}x |")
+        w("")
 
     # ---- Memory
     w("## Peak heap during the build")
