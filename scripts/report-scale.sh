@@ -30,5 +30,9 @@ mkdir -p "$out"
     --benchmark_enable_random_interleaving=true --benchmark_min_time=0.05 --benchmark_report_aggregates_only=true \
     --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json
 echo "load:       $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the end" >> "$out/machine.txt"
-/usr/bin/python3 "$root/scripts/scale_report.py" "$out/benchmarks.json" "$out/machine.txt" "$root/docs/generated/results.md" \
+# Phong's build reference (issue 13): the figures of dc705f9's report; none outside a git clone.
+reference=$(mktemp)
+trap 'rm -f "$reference"' EXIT
+git -C "$root" show dc705f9:docs/results.md > "$reference" 2>/dev/null || : > "$reference"
+/usr/bin/python3 "$root/scripts/scale_report.py" "$out/benchmarks.json" "$out/machine.txt" "$reference" \
     "$root/docs/generated"

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Writes docs/generated/scale.md and scale/ns_per_face.png from bsnormal_scale_benchmarks' JSON.
 
-Usage (scripts/report-scale.sh runs it): scale_report.py benchmarks.json machine.txt results.md out-dir
+Usage (scripts/report-scale.sh runs it): scale_report.py benchmarks.json machine.txt reference.md out-dir
+(reference.md: dc705f9's docs/results.md, whose Phong build figures are issue 13's reference).
 Every figure is the median of the run's repetitions; ratios are of medians of the same run.
 """
 import json
@@ -130,7 +131,9 @@ def main():
             if r is not None:
                 row(f"{method} ns/face at 4M <= 1.5x at 1K, 1 thread, {LAYOUTS[layout]}",
                     f"{r:.2f}x ({a:.0f} -> {b:.0f} ns)", r <= 1.5)
-    # Phong against docs/generated/results.md's build table (dc705f9's figures there).
+    # Phong against dc705f9's build table (docs/results.md there: the issue's reference), which
+    # report-scale.sh passes; another run and load, so only a rough check: the side by side one is
+    # scripts/compare-evaluation.sh dc705f9 5 'BM_Build/Phong/'.
     m = re.search(r"^\| Phong \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \|$", results, re.M)
     if m:
         ref = dict(zip((1000, 10000, 100000, 1000000, 4000000), map(int, m.groups())))
@@ -140,7 +143,7 @@ def main():
             if now is not None:
                 parts.append(f"{faces // 1000}K: {now:.0f} vs {ref[faces]} ns")
                 ok = ok and now <= ref[faces]
-        row("Phong build not slower than results.md's figures (1 thread; another run, another load)",
+        row("Phong build not slower than at dc705f9 (1 thread; its report's ns/face: another run, another load)",
             ", ".join(parts), ok)
     for method in (D, "Phong"):
         s, how = speed_up(method, 1000000)
