@@ -89,9 +89,10 @@ double blossom(BernsteinCubic c, const glm::dvec3 (&q)[3]) {
 // triangle: `along`, its cubic part's component in Bernstein form, less the correction's largest
 // drop. The correction is sum_k omega_k lambda_k V_k(t_k) with |V_k(t) . n| <= drop[k] (5/4 of
 // edge k's largest stored value along n: the quadratic through V(0), V(1/2), V(1) overshoots by at
-// most that on [0, 1]) and lambda_k = w_{k+2}. Its weights omega_k sum to 1, so it drops by at
-// most max_k lambda_k drop[k], and sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3
-// (docs/method.md, section 10, "Hemisphere"). Tested on the whole triangle first, then on 4, 16
+// most that on [0, 1]) and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 1]
+// (cubicCorrectionFalloff), so lambda_k <= w_{k+2} and the bounds below, made for w_{k+2}, hold.
+// Its weights omega_k sum to 1, so it drops by at most max_k lambda_k drop[k], and
+// sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3 (docs/method.md, section 10, "Hemisphere"). Tested on the whole triangle first, then on 4, 16
 // and 64 equal parts, each part's Bernstein coefficients being blossoms at its corners (De
 // Casteljau subdivision; Farin, "Curves and Surfaces for CAGD", triangular Bezier patches): by the
 // convex hull property the lowest coefficient bounds the cubic there, tighter the smaller the part.

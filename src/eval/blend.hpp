@@ -106,7 +106,9 @@ inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Wei
     n += edgeScale * offsets;
     if (r.corrected()) {
         // E = sum_k omega_k lambda_k V_k(t_k): omega_k = a_k^2 / sum a_j^2 with a_k = w_k w_{k+1},
-        // lambda_k = w_{k+2}, t_k = w_{k+1} / (w_k + w_{k+1}). Zero on every edge.
+        // lambda_k = w_{k+2} (1 - f w_{k+2}) (f: cubicCorrectionFalloff), t_k = w_{k+1} / (w_k + w_{k+1}).
+        // Zero on every edge.
+        const float falloff = cubicCorrectionFalloff(r.centre);
         float a2[3], sum = 0.0f;
         for (int k = 0; k < 3; ++k) {
             const float a = x[k] * x[k == 2 ? 0 : k + 1];
@@ -119,7 +121,8 @@ inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Wei
                 if (a2[k] == 0.0f) continue;
                 const float next = x[k == 2 ? 0 : k + 1], along = x[k] + next;
                 const float t = along > 0.0f ? next / along : 0.5f;
-                const float weight = a2[k] / sum * x[k == 0 ? 2 : k - 1];
+                const float lambda = x[k == 0 ? 2 : k - 1];
+                const float weight = a2[k] / sum * (lambda * (1.0f - falloff * lambda));
                 const float l0 = (1.0f - t) * (1.0f - 2.0f * t), l1 = 4.0f * t * (1.0f - t), l2 = t * (2.0f * t - 1.0f);
                 const std::int16_t(&v)[3][3] = r.correction[k];
                 for (int i = 0; i < 3; ++i)

@@ -116,13 +116,15 @@ VecJet cubicBlend(const CubicFace& r, float edgeScale, const CornerJets& w) {
         sum = sum + a2[k];
     }
     if (!(sum.v > 0.0f)) return n;
+    const float falloff = cubicCorrectionFalloff(r.centre);
     VecJet e;
     for (int k = 0; k < 3; ++k) {
         if (a2[k].v == 0.0f) continue;
         const Jet next = x[nextCorner(k)], along = x[k] + next;
         const Jet t = along.v > 0.0f ? next / along : constant(0.5f);
-        const Jet weight = (a2[k] / sum) * x[k == 0 ? 2 : k - 1];
         const Jet one = constant(1.0f);
+        const Jet lambda = x[k == 0 ? 2 : k - 1];
+        const Jet weight = (a2[k] / sum) * (lambda * (one - falloff * lambda));
         const Jet l0 = (one - t) * (one - 2.0f * t), l1 = 4.0f * (t * (one - t)), l2 = t * (2.0f * t - one);
         const std::int16_t(&v)[3][3] = r.correction[k];
         e.add(weight * l0, int16Vector(v[0]));

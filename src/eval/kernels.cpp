@@ -253,6 +253,12 @@ BSNORMAL_TARGET inline CorrectionSums correctionSumsAvx2(const CubicFace& r, __m
     return {at01, at1};
 }
 
+// The correction's falloff factor 1 - f w_{k+2} of lambda_k = w_{k+2} (1 - f w_{k+2}), from
+// `previous` (w_{k+2} in lane k).
+BSNORMAL_TARGET inline __m128 falloffAvx2(const CubicFace& r, __m128 previous) {
+    return _mm_fnmadd_ps(_mm_set1_ps(cubicCorrectionFalloff(r.centre)), previous, _mm_set1_ps(1.0f));
+}
+
 // N plus cubicBlendScalar's correction as it writes it, with its divisions (dividedCubicAvx2).
 BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n, __m128 x, __m128 next) noexcept {
     const __m128 previous = _mm_permute_ps(x, _MM_SHUFFLE(3, 1, 0, 2));
@@ -265,7 +271,7 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     // Divided by the sum, not times its reciprocal: about 1e-20 from a corner the sum is
     // subnormal, its reciprocal overflows, and an edge with a_k = 0 got 0 * inf (NaN normals
     // before).
-    const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, previous), _mm_set1_ps(sum));
+    const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, _mm_mul_ps(previous, falloffAvx2(r, previous))), _mm_set1_ps(sum));
     // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
     const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
     const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
@@ -319,8 +325,10 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     if (r.clamped() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
         return dividedCubicAvx2(r, s, face, uv);
     const __m128 n = cubicPartAvx2(r, s, x, next, uv);
-    // The correction's scale (a power of two) rides on lambda, off the longest chain.
-    const __m128 c = _mm_mul_ps(_mm_mul_ps(a2, _mm_mul_ps(previous, _mm_set1_ps(r.correctionScale()))), others);
+    // The correction's scale (a power of two) and the falloff's factor ride on lambda, off the
+    // longest chain (the factor last: it waits for the centre byte).
+    const __m128 lambda = _mm_mul_ps(_mm_mul_ps(previous, _mm_set1_ps(r.correctionScale())), falloffAvx2(r, previous));
+    const __m128 c = _mm_mul_ps(_mm_mul_ps(a2, lambda), others);
     const __m128 difference = _mm_sub_ps(x, next);
     const __m128 l0 = _mm_mul_ps(c, _mm_mul_ps(x, difference));
     const __m128 l1 = _mm_mul_ps(c, _mm_mul_ps(_mm_set1_ps(4.0f), products));
@@ -418,7 +426,11 @@ BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q
     const __m256 n = _mm256_fmadd_ps(_mm256_set1_ps(s.edgeScale), _mm256_add_ps(offsets, offsetsFar), normals);
     // cubicAvx2's scaled correction.
     const __m256 correctionScale = _mm256_set_m128(_mm_set1_ps(q.correctionScale()), _mm_set1_ps(r.correctionScale()));
-    const __m256 c = _mm256_mul_ps(_mm256_mul_ps(a2, _mm256_mul_ps(previous, correctionScale)), others);
+    // falloffAvx2 per half.
+    const __m256 falloff = _mm256_set_m128(_mm_set1_ps(cubicCorrectionFalloff(q.centre)), _mm_set1_ps(cubicCorrectionFalloff(r.centre)));
+    const __m256 factor = _mm256_fnmadd_ps(falloff, previous, _mm256_set1_ps(1.0f));
+    const __m256 lambda = _mm256_mul_ps(_mm256_mul_ps(previous, correctionScale), factor);
+    const __m256 c = _mm256_mul_ps(_mm256_mul_ps(a2, lambda), others);
     const __m256 difference = _mm256_sub_ps(x, next);
     const __m256 l0 = _mm256_mul_ps(c, _mm256_mul_ps(x, difference));
     const __m256 l1 = _mm256_mul_ps(c, _mm256_mul_ps(_mm256_set1_ps(4.0f), products));

@@ -129,6 +129,17 @@ inline constexpr double kCubicCentreStep = 0.5;
 inline constexpr double kCubicAdaptiveStep = 0.25;
 inline constexpr double kCubicSpreadDegrees[2] = {15.0, 45.0};
 inline constexpr float kUint8Max = 255.0f;
+/// Cubic's correction falloff (docs/method.md, "The cubic method"): the correction's blend
+/// weight lambda_k = w_{k+2} becomes w_{k+2} (1 - f w_{k+2}), with f = kCubicCorrectionFalloff
+/// (1 - x), x the centre rule's fade: the same cross derivative at the edge, less reach into the
+/// faces whose corner normals agree (there the cubic is accurate without it), none where they
+/// spread by kCubicSpreadDegrees[1] or more. f <= 1 keeps the weight in [0, w_{k+2}].
+inline constexpr double kCubicCorrectionFalloff = 0.75;
+/// f of a face from its stored fade: one multiply-add from the byte, like the centre step, so that
+/// it is ready as early (it heads the correction's weights in the AVX2 kernels).
+inline float cubicCorrectionFalloff(std::uint8_t centre) {
+    return float(kCubicCorrectionFalloff) - float(centre) * float(kCubicCorrectionFalloff / double(kUint8Max));
+}
 
 struct FieldStorage {
     Method method = Method::Flat;

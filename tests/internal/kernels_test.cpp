@@ -159,6 +159,32 @@ TEST_CASE("Cubic records: both faces of a joined edge store the same edge contro
 // normalize the blends of the other faces, so the bound must hold: no unflagged face may have a
 // blend below it. Checked on the real assets, where Cubic's bound is closest to binding (its
 // centroid, where the correction's weights reach their 1/3, and points around it included).
+TEST_CASE("Cubic's correction reaches a quarter less far to a face's centroid where its corner normals agree, and not at all less where they spread, with the same cross-edge derivative", "[kernels][cubic]") {
+    // One face, all corner normals up, no edge offsets, a correction on edge 0 alone (V = 1000 units
+    // along x at t = 0, 1/2, 1, scale 1): the blend's x is then the correction's term alone.
+    auto face = [](std::uint8_t centre) {
+        detail::CubicFace r{};
+        for (auto& n : r.normal) n[2] = 1.0f;
+        for (auto& v : r.correction[0]) v[0] = 1000;
+        r.centre = centre;
+        r.flags = std::uint8_t(detail::kCubicCorrectionBias << detail::kCubicCorrectionShift);
+        return r;
+    };
+    const detail::CubicFace agree = face(0), spread = face(255);  // fade 0: falloff 0.75; fade 1: none
+    REQUIRE(agree.correctionScale() == 1.0f);
+    auto x = [](const detail::CubicFace& r, float w2) {
+        const float w0 = 0.5f * (1.0f - w2);
+        return double(detail::cubicBlendScalar(r, 1.0f, {w0, w0, w2}).x);
+    };
+    // At the centroid: omega_0 = 1/3, lambda_0 = 1/3 without the falloff, (1/3) (1 - 0.75 / 3) with it.
+    CHECK(x(spread, 1.0f / 3.0f) == Approx(1000.0 / 9.0).epsilon(1e-5));
+    CHECK(x(agree, 1.0f / 3.0f) == Approx(0.75 * 1000.0 / 9.0).epsilon(1e-5));
+    // Next to edge 0 both rise alike: the derivative across the edge is the same.
+    const float h = 1e-3f;
+    CHECK(x(agree, h) / x(spread, h) == Approx(1.0 - 0.75 * h).epsilon(1e-5));
+    CHECK(x(agree, 0.0f) == 0.0);  // and the correction still vanishes on the edge
+}
+
 TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kernels][hemisphere]") {
     const std::filesystem::path dir = BSNORMAL_TEST_REALASSETS;
     REQUIRE(std::filesystem::is_directory(dir));

@@ -8,7 +8,8 @@
 // (tools/suite/families.hpp, the four regimes of bsn-report): one row per surface x resolution x
 // regime x construction, beside the library's Phong, PN, BSpline and Cubic.
 //
-//   bsn-prototypes [--data DIR] [--hits N] [--seed S] [--only NAME] [--variants a,b,...] [--out FILE.csv]
+//   bsn-prototypes [--data DIR] [--hits N] [--seed S] [--only NAME] [--variants a,b,...] [--out FILE.csv] [--held-out]
+// (--held-out: the held-out meshes of data/holdout/ instead, to validate what was chosen on the others)
 //   bsn-prototypes --analytic [--hits N] [--only FAMILY] [--variants a,b,...] [--out FILE.csv]
 
 #include <bsnormal/bsnormal.hpp>
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
     std::size_t hitCount = 100000;
     std::uint64_t seed = 1;
     std::string only, variantList;
-    bool analytic = false;
+    bool analytic = false, heldOut = false;
     const char* outPath = "prototypes.csv";
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -165,10 +166,12 @@ int main(int argc, char** argv) {
         else if (arg == "--variants" && i + 1 < argc) variantList = argv[++i];
         else if (arg == "--out" && i + 1 < argc) outPath = argv[++i];
         else if (arg == "--analytic") analytic = true;
+        else if (arg == "--held-out") heldOut = true;
         else {
             std::printf("usage: bsn-prototypes [--data DIR (default: data)] [--hits N (default 100000)] [--seed S (default 1)]\n"
                         "                      [--only NAME (a family, e.g. spot, or a mesh, e.g. spot_500)]\n"
                         "                      [--variants a,b,... (default: all; see --list; x:key=value;... a variant of the library's Cubic, see prototypes.hpp)] [--out FILE.csv (default prototypes.csv)]\n"
+                        "                      [--held-out (data/holdout's meshes instead of data/realasset's)]\n"
                         "       bsn-prototypes --analytic [--hits N] [--only FAMILY (part of its name)] [--variants ...] [--out FILE.csv]\n"
                         "       bsn-prototypes --list\n");
             if (arg == "--list") {
@@ -204,14 +207,14 @@ int main(int argc, char** argv) {
     std::fprintf(out, "family,mesh,faces,crease_deg,regime,construction,clean,mean_deg,p95_deg,p99_deg,max_deg,kink,"
                       "c0_joined_deg,corner_max_deg,vs_lib_pn_max_deg,fit_residual,c0_raw_deg,fit_residual_median,inconsistency_median\n");
     try {
-        for (const suite::RealAssetFamily& family : suite::realAssetFamilies()) {
+        for (const suite::RealAssetFamily& family : heldOut ? suite::heldOutFamilies() : suite::realAssetFamilies()) {
             if (!family.selected(only)) continue;
-            const suite::DenseReference dense(data / "meshes" / (family.name + ".obj"), family.creaseDegrees);
+            const suite::DenseReference dense(data / "meshes" / (family.sourceName() + ".obj"), family.creaseDegrees);
             for (int size : family.sizes) {
                 if (!family.selected(only, size)) continue;
                 const std::string name = family.meshName(size);
                 const auto t0 = std::chrono::steady_clock::now();
-                const suite::CoarseAsset asset = suite::loadCoarseAsset(data / "realasset", family.name, size);
+                const suite::CoarseAsset asset = suite::loadCoarseAsset(data / family.folder, family.name, size);
                 const suite::RealSample sample = suite::sampleRealAsset(asset.computed, dense, hitCount, seed);
                 for (const bool baked : {false, true}) {
                     const Mesh& m = baked ? asset.baked : asset.computed;

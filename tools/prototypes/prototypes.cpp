@@ -111,9 +111,10 @@ std::vector<Variant> standardVariants() {
     }
     {
         // The library's Cubic: cadapt25 with the gated midpoint shift and kink target (docs/method.md,
-        // 10), the kink target alone, and three constructions the analytic suite's losses were
-        // measured with (docs/prototypes.md, 7): the affine fit without the correction, the fit of
-        // the normals' differences, and the vertex bump. Other combinations: x:... (parseVariant).
+        // 10) and the correction's falloff (-fall; -midg: before it), the kink target alone, and
+        // three constructions the analytic suite's losses were measured with (docs/prototypes.md,
+        // 7): the affine fit without the correction, the fit of the normals' differences, and the
+        // vertex bump. Other combinations: x:... (parseVariant).
         FitOptions cubic = symHalf;
         cubic.adaptiveStep = 0.25;
         cubic.kinkTarget = 1.0;
@@ -123,6 +124,8 @@ std::vector<Variant> standardVariants() {
         cubic.midGate = 0.2;
         cubic.gatePower = 4.0;
         v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg", Base::Hermite, Correction::Average, cubic});
+        cubic.correctionFalloff = 0.75;
+        v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg-fall", Base::Hermite, Correction::Average, cubic});
         FitOptions affine = symHalf;
         affine.adaptiveStep = 0.25;
         affine.constantAlpha = 1.0;
@@ -193,6 +196,19 @@ std::optional<Variant> parseVariant(const std::string& name) {
         else if (key == "bump") v.fit.vertexBump = x;
         else if (key == "radius") v.fit.bumpRadius = x;
         else if (key == "cgate") v.fit.coneGate = x;
+        else if (key == "fitw") v.fit.fitWeightPower = x;
+        else if (key == "wangle") v.fit.fitAngleWeights = x != 0.0;
+        else if (key == "aniso") v.fit.anisotropy = x;
+        else if (key == "lfall") v.fit.lambdaFalloff = x;
+        else if (key == "lreach") v.fit.lambdaReach = x;
+        else if (key == "fall") v.fit.correctionFalloff = x;
+        else if (key == "agate") v.fit.anisoGate = x;
+        else if (key == "smooth") v.fit.smoothJacobian = x;
+        else if (key == "agr") v.fit.alphaGate = x;
+        else if (key == "cpn") v.fit.centreTowardPN = x;
+        else if (key == "xpn") v.fit.crossTowardPN = x;
+        else if (key == "alo") v.fit.alphaLow = x;
+        else if (key == "aamp") v.fit.anisoAmp = x;
         else if (key == "none") v.correction = Correction::None;
         else return std::nullopt;
     }
@@ -292,6 +308,8 @@ struct Row {
 
 PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant) {
     const std::size_t faceCount = mesh.triangles.size();
+    lambdaFalloff_ = variant.fit.lambdaFalloff;
+    lambdaReach_ = variant.fit.lambdaReach;
     faces_.resize(faceCount);
     for (std::uint32_t f = 0; f < faceCount; ++f) {
         Face& F = faces_[f];
@@ -437,7 +455,11 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                     const glm::dvec3 e = F.p[j] - F.p[k];
                     const glm::dvec3 d = 2.0 * (midEdgeNormal(F.p[k], F.n[k], F.p[j], F.n[j]) - F.n[k]);
                     const glm::dvec3 target = o.fitNormalDifference ? F.n[j] - F.n[k] : d;
-                    double weight = 0.5 / glm::dot(e, e);
+                    double weight = o.fitWeightPower == 2.0 ? 0.5 / glm::dot(e, e) : 0.5 * std::pow(glm::dot(e, e), -0.5 * o.fitWeightPower);
+                    if (o.fitAngleWeights) {
+                        const glm::dvec3 a = F.p[(k + 1) % 3] - F.p[k], b = F.p[(k + 2) % 3] - F.p[k];
+                        weight *= std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+                    }
                     weight *= s(glm::dot(F.normal, F.n[k]));
                     const auto [g, kg] = across(f, edge);
                     if (g >= 0) weight *= s(glm::dot(faces_[std::size_t(g)].normal, F.n[k]));
@@ -520,9 +542,14 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                 jacobian[g] = B[g] * glm::inverse(M);
             } else {
                 const glm::dvec3 abc = glm::inverse(A[g] + 1e-9 * glm::dmat3(1.0)) * B[g][0];
-                jacobian[g] = abc.x * glm::outerProduct(t1[g], t1[g]) +
-                              abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
-                              abc.z * glm::outerProduct(t2[g], t2[g]);
+                glm::dvec3 q = abc;
+                if (variant.fit.anisotropy != 1.0) {
+                    const double h = 0.5 * (q.x + q.z), x = variant.fit.anisotropy;
+                    q = glm::dvec3(h + x * (q.x - h), x * q.y, h + x * (q.z - h));
+                }
+                jacobian[g] = q.x * glm::outerProduct(t1[g], t1[g]) +
+                              q.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
+                              q.z * glm::outerProduct(t2[g], t2[g]);
             }
         }
         double sum = 0.0;
@@ -579,6 +606,34 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         groupResidual.resize(groupNormal.size());
         for (std::size_t g = 0; g < groupNormal.size(); ++g)
             groupResidual[g] = groupRows[g] ? std::sqrt(groupSquares[g] / groupRows[g]) : 0.0;
+        if (variant.fit.smoothJacobian > 0.0) {
+            std::vector<glm::dmat3> sum(groupNormal.size(), glm::dmat3(0.0));
+            std::vector<int> count(groupNormal.size(), 0);
+            for (std::uint32_t f = 0; f < faceCount; ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const int gi = group[3 * f + k];
+                    const glm::dvec3& n = groupNormal[std::size_t(gi)];
+                    const glm::dmat3 P = glm::dmat3(1.0) - glm::outerProduct(n, n);
+                    for (int side = 1; side <= 2; ++side) {
+                        const int gj = group[3 * f + (k + side) % 3];
+                        sum[std::size_t(gi)] += P * jacobian[std::size_t(gj)] * P;
+                        ++count[std::size_t(gi)];
+                    }
+                }
+            const double x = variant.fit.smoothJacobian;
+            for (std::size_t g = 0; g < groupNormal.size(); ++g)
+                if (count[g]) jacobian[g] = (1.0 - x) * jacobian[g] + (x / count[g]) * sum[g];
+        }
+        if (variant.fit.anisoGate > 0.0)
+            for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+                const double q = std::pow(groupResidual[g] / variant.fit.anisoGate, variant.fit.gatePower);
+                const double x = 1.0 + (variant.fit.anisoAmp - 1.0) * (q / (1.0 + q));
+                const glm::dvec3& n = groupNormal[g];
+                const glm::dmat3 P = glm::dmat3(1.0) - glm::outerProduct(n, n);
+                const glm::dmat3 S = jacobian[g];
+                const double h = 0.5 * (S[0][0] + S[1][1] + S[2][2]);
+                jacobian[g] = h * P + x * (S - h * P);
+            }
 
     }
 
@@ -616,6 +671,10 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                                                                       : 0.0;
                         const double q = rho / variant.fit.blendResidual;
                         alpha = 1.0 / (1.0 + q * q);
+                    }
+                    if (variant.fit.alphaGate > 0.0) {
+                        const double q = std::pow(groupResidual[std::size_t(r.group)] / variant.fit.alphaGate, variant.fit.gatePower);
+                        alpha = variant.fit.alphaLow + (alpha - variant.fit.alphaLow) / (1.0 + q);
                     }
                     if (variant.fit.foldGuardsBlend) alpha *= keep(f, k);
                     if (variant.fit.openAlpha >= 0.0 && openGroup[std::size_t(r.group)]) alpha = variant.fit.openAlpha;
@@ -667,13 +726,16 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                 const double x = std::clamp((spread - variant.fit.spreadDegrees[0]) /
                                                 (variant.fit.spreadDegrees[1] - variant.fit.spreadDegrees[0]), 0.0, 1.0);
                 step = (1.0 - x) * variant.fit.centreStep + x * variant.fit.adaptiveStep;
+                F.falloff = variant.fit.correctionFalloff * (1.0 - x);
             }
-            if (step != 0.5) {
+            if (step != 0.5 || variant.fit.centreTowardPN != 0.0) {
                 // The rule makes the cubic's value at the centroid E = V + (1/18) sum of the six edge
                 // derivatives, half the mean first-order step from the corners (V + (1/9) sum):
                 // here the centroid value is V + 2 centreStep (E - V).
                 const double third[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
-                const glm::dvec3 target = V + 2.0 * step * (E - V);
+                const glm::dvec3 pnCentroid = (F.n[0] + F.n[1] + F.n[2]) / 9.0 + 2.0 * (m[0] + m[1] + m[2]) / 9.0;
+                const glm::dvec3 target = (1.0 - variant.fit.centreTowardPN) * (V + 2.0 * step * (E - V)) +
+                                          variant.fit.centreTowardPN * pnCentroid;
                 F.c[9] = glm::dvec3(0.0);
                 const glm::dvec3 rest = cubicValue(F.c, third);
                 F.c[9] = (target - rest) / (6.0 / 27.0);
@@ -681,6 +743,22 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         }
     }
 
+    // PN's cubic per face (for crossTowardPN).
+    auto pnFace = [&](const Face& F) {
+        Face P = F;
+        glm::dvec3 m[3];
+        for (int k = 0; k < 3; ++k) m[k] = midEdgeNormal(F.p[k], F.n[k], F.p[(k + 1) % 3], F.n[(k + 1) % 3]);
+        for (int k = 0; k < 3; ++k)
+            for (int side = 0; side < 2; ++side) {
+                const int a = side == 0 ? k : (k + 1) % 3, b = side == 0 ? (k + 1) % 3 : k;
+                int e[3] = {0, 0, 0};
+                e[a] = 2;
+                e[b] = 1;
+                P.c[cubicIndex(e[0], e[1], e[2])] = (F.n[a] + 2.0 * m[k]) / 3.0;
+            }
+        P.c[9] = (m[0] + m[1] + m[2]) / 3.0;
+        return P;
+    };
     // The correction: per joined edge, the change of cross derivative each face needs.
     if (variant.correction != Correction::None) {
         for (std::uint32_t f = 0; f < faceCount; ++f) {
@@ -716,7 +794,12 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                         };
                         const double rf = reliability(F), rg = reliability(G);
                         const glm::dvec3 dg = directional(G, wg, ug);
-                        delta = (rf * df - rg * dg) / (rf + rg) - df;
+                        glm::dvec3 common = (rf * df - rg * dg) / (rf + rg);
+                        if (variant.fit.crossTowardPN != 0.0) {
+                            const glm::dvec3 pf = directional(pnFace(F), wf, uf), pg = directional(pnFace(G), wg, ug);
+                            common += variant.fit.crossTowardPN * (0.5 * (pf - pg) - common);
+                        }
+                        delta = common - df;
                         if (variant.fit.kinkTarget != 0.0) {
                             // The sum of the two cross derivatives the fitted maps predict (not 0:
                             // the faces fold), interpolated along the edge.
@@ -770,7 +853,10 @@ glm::dvec3 PrototypeField::evaluateRaw(std::uint32_t face, glm::dvec2 b) const {
                 if (a2[k] == 0.0) continue;
                 const double along = w[k] + w[(k + 1) % 3];
                 const double t = along > 0.0 ? w[(k + 1) % 3] / along : 0.5;
-                n += (a2[k] / sum) * w[(k + 2) % 3] * quadraticAlong(F.v[k], t);
+                // The falloffs (FitOptions): 1 unless asked for.
+                const double fall = (lambdaFalloff_ > 0.0 ? std::pow(along, lambdaFalloff_) : 1.0) *
+                                    (1.0 + lambdaReach_ * w[(k + 2) % 3]) * (1.0 - F.falloff * w[(k + 2) % 3]);
+                n += (a2[k] / sum) * w[(k + 2) % 3] * fall * quadraticAlong(F.v[k], t);
             }
     }
     return n;

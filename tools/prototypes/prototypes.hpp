@@ -113,6 +113,37 @@ struct FitOptions {
     /// With affine: the correction of an edge times 1 / (1 + (z / coneGate)^2), z the larger of its
     /// ends' inconsistency |o| / (root mean square |S e| over the group's edges); 0: no gate.
     double coneGate = 0.0;
+    /// The library's correction falloff (docs/method.md, 10; with the adaptive centre): the
+    /// correction's lambda_k = w_{k+2} times 1 - f w_{k+2}, f = correctionFalloff (1 - x), x the
+    /// centre's spread fade (key fall; the library's 0.75).
+    double correctionFalloff = 0.0;
+    // Variants measured against it (docs/prototypes.md, section 8; none shipped):
+    /// The fit's row weight 0.5 |e|^-fitWeightPower (2: the library's 1 / (2 |e|^2); key fitw).
+    double fitWeightPower = 2.0;
+    /// Each face's two rows at a corner times the face's angle there (key wangle).
+    bool fitAngleWeights = false;
+    /// S's anisotropic part times this: S' = H P + x (S - H P), H = tr S / 2, P the tangent
+    /// projector (1: none; key aniso).
+    double anisotropy = 1.0;
+    /// With anisoGate > 0, after the residuals, S's anisotropic part times
+    /// 1 + (anisoAmp - 1) (1 - gate(rho_g, anisoGate)) instead (keys agate, aamp).
+    double anisoGate = 0.0;
+    double anisoAmp = 1.0;
+    /// The correction's lambda_k times (w_k + w_{k+1})^lambdaFalloff, on every face (key lfall).
+    double lambdaFalloff = 0.0;
+    /// The correction's lambda_k times 1 + lambdaReach w_{k+2} (key lreach).
+    double lambdaReach = 0.0;
+    /// S_i' = (1 - x) S_i + x times the mean over the one-ring's corners j of P_i S_j P_i (key smooth).
+    double smoothJacobian = 0.0;
+    /// With alphaGate > 0: alpha = alphaLow + (constantAlpha - alphaLow) gate(rho_g, alphaGate)
+    /// (keys agr, alo).
+    double alphaGate = 0.0;
+    double alphaLow = 0.5;
+    /// The centroid's target moved this far toward PN's value at the centroid (key cpn).
+    double centreTowardPN = 0.0;
+    /// Correction::Average's common cross derivative moved this far toward the two faces' PN
+    /// cross derivatives averaged the same way (key xpn).
+    double crossTowardPN = 0.0;
 };
 
 struct Variant {
@@ -158,6 +189,7 @@ public:
         std::array<glm::dvec3, 10> c;  // cubic Bezier controls, index cubicIndex(i, j, k)
         glm::dvec3 v[3][3];            // correction: edge k (corner k -> k+1), values at t = 0, 1/2, 1
         bool corrected = false;
+        double falloff = 0.0;  // correctionFalloff's f: the correction's lambda_k times 1 - f w_{k+2}
     };
     const Face& face(std::uint32_t f) const { return faces_[f]; }
 
@@ -169,6 +201,7 @@ private:
     std::vector<glm::dvec3> bump_;          // per corner: the vertex bump's value at the vertex
     std::vector<double> bumpRadius2_;       // per corner: R^2
     double meanResidual_ = 0.0;
+    double lambdaFalloff_ = 0.0, lambdaReach_ = 0.0;
     double medianResidual_ = 0.0;
     double medianCone_ = 0.0;
 };

@@ -107,13 +107,13 @@ TEST_CASE("The averaging correction gives both faces of an edge opposite cross d
     CHECK(pnG < 0.25 * pn);
 }
 
-TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg to its storage rounding on spot_500", "[prototypes]") {
+TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall to its storage rounding on spot_500", "[prototypes]") {
     const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", "spot", 500);
     const Case cases[] = {{"computed", &asset.computed, asset.computed.viewWithoutNormals()},
                           {"baked", &asset.baked, asset.baked.view()}};
     const std::vector<prototypes::Variant> variants = prototypes::standardVariants();
     const auto variant = std::find_if(variants.begin(), variants.end(),
-                                      [](const prototypes::Variant& v) { return v.name == "hpnj-g-sym-half-cadapt25-ktg-midg"; });
+                                      [](const prototypes::Variant& v) { return v.name == "hpnj-g-sym-half-cadapt25-ktg-midg-fall"; });
     REQUIRE(variant != variants.end());
     for (const Case& c : cases) {
         INFO(c.regime);
@@ -220,6 +220,13 @@ TEST_CASE("x: variants set the options their keys name, and unknown keys or malf
     CHECK(v->fit.gatePower == 4.0);
     CHECK(v->fit.kinkGate == 0.15);
     CHECK(v->fit.midGate == 0.2);
+    const auto falloff = prototypes::parseVariant("x:kink=1;fall=0.75;fitw=1;aniso=0.5;xpn=0.25");
+    REQUIRE(falloff);
+    CHECK(falloff->fit.correctionFalloff == 0.75);
+    CHECK(falloff->fit.fitWeightPower == 1.0);
+    CHECK(falloff->fit.anisotropy == 0.5);
+    CHECK(falloff->fit.crossTowardPN == 0.25);
+    CHECK(v->fit.correctionFalloff == 0.0);  // x: alone is the construction before the falloff
     const auto none = prototypes::parseVariant("x:none;affine");
     REQUIRE(none);
     CHECK(none->correction == prototypes::Correction::None);
