@@ -209,6 +209,7 @@ std::optional<Variant> parseVariant(const std::string& name) {
         else if (key == "xpn") v.fit.crossTowardPN = x;
         else if (key == "alo") v.fit.alphaLow = x;
         else if (key == "aamp") v.fit.anisoAmp = x;
+        else if (key == "samp") v.fit.spreadAmp = x;
         else if (key == "none") v.correction = Correction::None;
         else return std::nullopt;
     }
@@ -623,6 +624,27 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
             const double x = variant.fit.smoothJacobian;
             for (std::size_t g = 0; g < groupNormal.size(); ++g)
                 if (count[g]) jacobian[g] = (1.0 - x) * jacobian[g] + (x / count[g]) * sum[g];
+        }
+        if (variant.fit.spreadAmp != 1.0) {
+            std::vector<double> spread(groupNormal.size(), 0.0);
+            for (std::uint32_t f = 0; f < faceCount; ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const std::size_t g = std::size_t(group[3 * f + k]);
+                    for (int j = 0; j < 3; ++j) {
+                        const glm::dvec3 &a = groupNormal[g], &b = faces_[f].n[j];
+                        const double degrees = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979323846;
+                        spread[g] = std::max(spread[g], degrees);
+                    }
+                }
+            for (std::size_t g = 0; g < groupNormal.size(); ++g) {
+                const double y = std::clamp((spread[g] - variant.fit.spreadDegrees[0]) /
+                                                (variant.fit.spreadDegrees[1] - variant.fit.spreadDegrees[0]), 0.0, 1.0);
+                const double x = 1.0 + (variant.fit.spreadAmp - 1.0) * y;
+                const glm::dvec3& n = groupNormal[g];
+                const glm::dmat3 P = glm::dmat3(1.0) - glm::outerProduct(n, n);
+                const double h = 0.5 * (jacobian[g][0][0] + jacobian[g][1][1] + jacobian[g][2][2]);
+                jacobian[g] = h * P + x * (jacobian[g] - h * P);
+            }
         }
         if (variant.fit.anisoGate > 0.0)
             for (std::size_t g = 0; g < groupNormal.size(); ++g) {

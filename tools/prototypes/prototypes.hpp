@@ -129,6 +129,9 @@ struct FitOptions {
     /// 1 + (anisoAmp - 1) (1 - gate(rho_g, anisoGate)) instead (keys agate, aamp).
     double anisoGate = 0.0;
     double anisoAmp = 1.0;
+    /// S's anisotropic part times 1 + (spreadAmp - 1) y instead, y the group's spread fade: its
+    /// largest angle to a normal of its faces' corners, from spreadDegrees[0] to [1] (key samp).
+    double spreadAmp = 1.0;
     /// The correction's lambda_k times (w_k + w_{k+1})^lambdaFalloff, on every face (key lfall).
     double lambdaFalloff = 0.0;
     /// The correction's lambda_k times 1 + lambdaReach w_{k+2} (key lreach).
