@@ -92,10 +92,11 @@ double blossom(BernsteinCubic c, const glm::dvec3 (&q)[3]) {
 // most that on [0, 1]) and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 1]
 // (cubicCorrectionFalloff), so lambda_k <= w_{k+2} and the bounds below, made for w_{k+2}, hold.
 // Its weights omega_k sum to 1, so it drops by at most max_k lambda_k drop[k], and
-// sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3 (docs/method.md, section 10, "Hemisphere"). Tested on the whole triangle first, then on 4, 16
-// and 64 equal parts, each part's Bernstein coefficients being blossoms at its corners (De
-// Casteljau subdivision; Farin, "Curves and Surfaces for CAGD", triangular Bezier patches): by the
-// convex hull property the lowest coefficient bounds the cubic there, tighter the smaller the part.
+// sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3 (docs/method.md, section 10,
+// "Hemisphere"). Tested on the whole triangle first, then on 4, 16 and 64 equal parts, each
+// part's Bernstein coefficients being blossoms at its corners (De Casteljau subdivision; Farin,
+// "Curves and Surfaces for CAGD", triangular Bezier patches): by the convex hull property the
+// lowest coefficient bounds the cubic there, tighter the smaller the part.
 bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
     const double anyDrop = std::max({drop[0], drop[1], drop[2]}) / 3.0;
     auto partStaysAbove = [&](const glm::dvec3 (&p)[3]) {
