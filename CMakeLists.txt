@@ -48,6 +48,7 @@ set(BSNORMAL_SOURCES
     src/common/buffer.cpp
     src/build/pipeline.cpp
     src/build/1_validate.cpp
+    src/build/1b_locality.cpp
     src/build/2_topology.cpp
     src/build/3_face_geometry.cpp
     src/build/4_fans.cpp

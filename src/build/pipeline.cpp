@@ -1,5 +1,6 @@
 #include "build/pipeline.hpp"
 
+#include "build/1b_locality.hpp"
 #include "build/1_validate.hpp"
 #include "build/2_topology.hpp"
 #include "build/3_face_geometry.hpp"
@@ -35,9 +36,12 @@ PreparedTopology prepareTopology(std::span<const glm::uvec3> triangles, std::siz
     return prepared;
 }
 
-std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Options& options,
-                                                const PreparedTopology* given) {
-    validate(caller, options, given == nullptr);
+namespace {
+
+// The build of a validated mesh: `order`, where the mesh is step 1b's renumbered copy (its mesh is
+// freed once the cubic's controls are computed, before the records' arrays).
+std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Options& options,
+                                             const PreparedTopology* given, LocalityOrder* order) {
     const unsigned threads = resolveThreads(options.threads);
     // Joining seams, every step sees them closed: the same faces and corners, only vertices that
     // a seam split renamed to one of them (same position, same normal), so the field's records
@@ -100,6 +104,7 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
             computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, std::move(joinedHalfEdges), threads);
         Buffer<double>().swap(geometry.area);
         Buffer<std::uint32_t>().swap(fans.vertexOfFan);
+        if (order) order->releaseMesh();  // the records read neither positions nor triangles
         buildCubicRecords(*storage, fans, geometry, controls, threads);
         return storage;
     }
@@ -126,6 +131,25 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
         break;
     }
     return storage;
+}
+
+}  // namespace
+
+std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Options& options,
+                                                const PreparedTopology* given) {
+    validate(caller, options, given == nullptr);
+    // Step 1b: the cubic on an incoherent mesh builds on a renumbered copy. Its edges are others
+    // than a prepared topology's: they are built from the copy (such a refit is no faster than a
+    // fresh build, and its field still the fresh build's, which reorders the same way).
+    if (options.method == Method::Cubic && wantsLocalityOrder(caller.triangles)) {
+        const unsigned threads = resolveThreads(options.threads);
+        LocalityOrder order = localityOrder(caller, threads);
+        std::unique_ptr<FieldStorage> storage = buildValidated(order.view(), options, nullptr, &order);
+        order.releaseMesh();
+        restoreCallerOrder(*storage, order.callerFace, threads);
+        return storage;
+    }
+    return buildValidated(caller, options, given, nullptr);
 }
 
 }  // namespace bsnormal::detail

@@ -315,3 +315,85 @@ TEST_CASE("Parallel build and refit: meshes with boundaries, non-manifold edges,
             CHECK(differences(reference, NormalField::build(pose.viewWithoutNormals(), topology, two)) == 0);
         }
 }
+
+namespace {
+
+// The mesh with its vertices and its faces in random order, seeded: face i of the copy is the
+// mesh's face faceOf[i], its corners in the same order.
+Mesh shuffledFaces(const Mesh& mesh, std::uint64_t seed, std::vector<std::uint32_t>& faceOf) {
+    std::mt19937_64 random(seed);
+    std::vector<std::uint32_t> newIndex(mesh.positions.size());
+    std::iota(newIndex.begin(), newIndex.end(), 0u);
+    std::shuffle(newIndex.begin(), newIndex.end(), random);
+    faceOf.resize(mesh.triangles.size());
+    std::iota(faceOf.begin(), faceOf.end(), 0u);
+    std::shuffle(faceOf.begin(), faceOf.end(), random);
+    Mesh out;
+    out.positions.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.positions[newIndex[v]] = mesh.positions[v];
+    if (!mesh.normals.empty()) {
+        out.normals.resize(mesh.normals.size());
+        for (std::size_t v = 0; v < mesh.normals.size(); ++v) out.normals[newIndex[v]] = mesh.normals[v];
+    }
+    for (const std::uint32_t f : faceOf) {
+        const glm::uvec3& t = mesh.triangles[f];
+        out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
+    }
+    return out;
+}
+
+}  // namespace
+
+// Step 1b (src/build/1b_locality.cpp): the Cubic build of a large shuffled mesh runs on a renumbered
+// copy and puts the records back at the caller's faces. 73728 faces: above the size it reorders at.
+TEST_CASE("Locality order: a large shuffled mesh gives the unshuffled field at each of its faces, Cubic",
+          "[parallel]") {
+    const Mesh torus = suite::irregularTorus(256, 144, 8).mesh;
+    REQUIRE(torus.triangles.size() >= 65536);
+    std::vector<std::uint32_t> faceOf;
+    const Mesh mixed = shuffledFaces(torus, 12, faceOf);
+    for (const bool supplied : {false, true}) {
+        INFO("supplied " << supplied);
+        Options options{Method::Cubic};
+        options.threads = 1;
+        const NormalField a = NormalField::build(supplied ? torus.view() : torus.viewWithoutNormals(), options);
+        const NormalField b = NormalField::build(supplied ? mixed.view() : mixed.viewWithoutNormals(), options);
+        REQUIRE(b.faceCount() == a.faceCount());
+        CHECK(b.memoryBytes() == a.memoryBytes());
+        double worst = 0.0;
+        for (std::uint32_t i = 0; i < b.faceCount(); ++i) {
+            for (const glm::vec2 at : test::closedTriangleGrid(3))
+                worst = std::max(worst, test::degreesBetween(a.evaluateNormal(faceOf[i], at), b.evaluateNormal(i, at)));
+            for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, test::degreesBetween(a.vertexNormal(faceOf[i], k), b.vertexNormal(i, k)));
+        }
+        // The fans' and the fit's sums add their corners in another order: they round differently.
+        CHECK(worst <= 1e-4);
+    }
+}
+
+TEST_CASE("Locality order: a large shuffled mesh's Cubic field is the same bits for threads 1, 2, 0 and its refits, "
+          "broken faces and folded normals included",
+          "[parallel]") {
+    // hardTorus's defects on 73728 faces: degenerate and flipped faces, supplied normals that fold.
+    Mesh hard = suite::irregularTorus(256, 144, 9).mesh;
+    for (std::size_t t = 0; t < hard.triangles.size(); t += 97) hard.positions[hard.triangles[t][1]] = hard.positions[hard.triangles[t][0]];
+    for (std::size_t t = 5; t < hard.triangles.size(); t += 311) std::swap(hard.triangles[t][1], hard.triangles[t][2]);
+    for (std::size_t v = 3; v < hard.normals.size(); v += 53) hard.normals[v] = -hard.normals[v];
+    std::vector<std::uint32_t> faceOf;
+    const Mesh mixed = shuffledFaces(hard, 13, faceOf);
+    const Topology topology(mixed.triangles, mixed.positions.size());
+    for (const bool supplied : {false, true}) {
+        INFO("supplied " << supplied);
+        const MeshView view = supplied ? mixed.view() : mixed.viewWithoutNormals();
+        Options options{Method::Cubic};
+        options.threads = 1;
+        const NormalField reference = NormalField::build(view, options);
+        for (const unsigned threads : {1u, 2u, 0u}) {
+            INFO("threads " << threads);
+            options.threads = threads;
+            if (threads != 1) CHECK(differences(reference, NormalField::build(view, options)) == 0);
+            CHECK(differences(reference, NormalField::build(view, topology, options)) == 0);
+        }
+    }
+}

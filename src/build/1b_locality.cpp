@@ -1,0 +1,142 @@
+#include "build/1b_locality.hpp"
+
+#include "common/indices.hpp"
+#include "common/parallel.hpp"
+
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <array>
+
+namespace bsnormal::detail {
+namespace {
+
+// The 10 low bits of x spread to every third bit (bit i to bit 3 i).
+std::uint32_t spreadBits(std::uint32_t x) {
+    x &= 0x3ffu;
+    x = (x | (x << 16)) & 0x030000ffu;
+    x = (x | (x << 8)) & 0x0300f00fu;
+    x = (x | (x << 4)) & 0x030c30c3u;
+    x = (x | (x << 2)) & 0x09249249u;
+    return x;
+}
+
+constexpr int kAxisBits = 10;
+constexpr int kDigitBits = 10;  // three passes of the radix sort, 1024 buckets each (fit in L1)
+
+}  // namespace
+
+bool wantsLocalityOrder(std::span<const glm::uvec3> triangles) {
+    if (triangles.size() < kLocalityFewestFaces) return false;
+    std::size_t jumps = 0;
+    for (std::size_t f = 1; f < triangles.size(); ++f) {
+        const std::uint32_t a = triangles[f][0], b = triangles[f - 1][0];
+        jumps += (a > b ? a - b : b - a) > kLocalityWindow ? 1u : 0u;
+    }
+    return jumps > triangles.size() / 4;
+}
+
+void LocalityOrder::releaseMesh() {
+    Buffer<glm::uvec3>().swap(triangles);
+    Buffer<glm::vec3>().swap(positions);
+    Buffer<glm::vec3>().swap(normals);
+}
+
+LocalityOrder localityOrder(const MeshView& mesh, unsigned threads) {
+    const std::size_t faceCount = mesh.triangles.size(), vertexCount = mesh.positions.size();
+    // The bounding cube: one scale for the three axes, so that cells are cubes (a flat mesh gets
+    // its 1024 cells along its long sides, not along its thickness).
+    glm::vec3 lo(0.0f), hi(0.0f);
+    if (vertexCount) lo = hi = mesh.positions[0];
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});
+    const double cells = double(1u << kAxisBits);
+    const double scale = extent > 0.0 ? cells / extent : 0.0;
+    // Key and face in one word: the radix sort on the key's bits keeps equal keys in face order.
+    Buffer<std::uint64_t> keyed(faceCount);
+    forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t f = begin; f < end; ++f) {
+            const glm::uvec3& t = mesh.triangles[f];
+            std::uint32_t code = 0;
+            for (int a = 0; a < 3; ++a) {
+                const double centroid =
+                    (double(mesh.positions[t[0]][a]) + mesh.positions[t[1]][a] + mesh.positions[t[2]][a]) / 3.0;
+                const double cell = std::clamp((centroid - lo[a]) * scale, 0.0, cells - 1.0);
+                code |= spreadBits(std::uint32_t(cell)) << a;
+            }
+            keyed[f] = (std::uint64_t(code) << 32) | f;
+        }
+    });
+    {
+        Buffer<std::uint64_t> other(faceCount);
+        for (int shift = 0; shift < 3 * kAxisBits; shift += kDigitBits) {
+            std::array<std::uint32_t, (1u << kDigitBits) + 1> start{};
+            auto digit = [&](std::uint64_t x) { return std::size_t((x >> (32 + shift)) & ((1u << kDigitBits) - 1)); };
+            for (const std::uint64_t x : keyed) ++start[digit(x) + 1];
+            for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+            for (const std::uint64_t x : keyed) other[start[digit(x)]++] = x;
+            keyed.swap(other);
+        }
+    }
+
+    LocalityOrder out;
+    out.callerFace.resize(faceCount);
+    forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t i = begin; i < end; ++i) out.callerFace[i] = std::uint32_t(keyed[i]);
+    });
+    Buffer<std::uint64_t>().swap(keyed);
+    // Vertices by first use in the new face order (one pass: the numbering is sequential).
+    Buffer<std::uint32_t> renamed(vertexCount, kNone);
+    out.triangles.resize(faceCount);
+    std::uint32_t next = 0;
+    for (std::size_t i = 0; i < faceCount; ++i) {
+        const glm::uvec3& t = mesh.triangles[out.callerFace[i]];
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t& v = renamed[t[k]];
+            if (v == kNone) v = next++;
+            out.triangles[i][k] = v;
+        }
+    }
+    for (std::uint32_t& v : renamed)
+        if (v == kNone) v = next++;
+    out.positions.resize(vertexCount);
+    if (!mesh.normals.empty()) out.normals.resize(vertexCount);
+    forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t v = begin; v < end; ++v) {
+            out.positions[renamed[v]] = mesh.positions[v];
+            if (!mesh.normals.empty()) out.normals[renamed[v]] = mesh.normals[v];
+        }
+    });
+    return out;
+}
+
+void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads) {
+    {
+        Buffer<CubicFace> records(storage.cubic.size());
+        forEachChunk(threads, callerFace.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t i = begin; i < end; ++i) records[callerFace[i]] = storage.cubic[i];
+        });
+        storage.cubic.swap(records);
+    }
+    // The clamped faces' list stays sorted by face, now the caller's.
+    const std::size_t clamped = storage.clampedFaces.size();
+    if (clamped == 0) return;
+    Buffer<std::uint32_t> order(clamped);
+    for (std::size_t i = 0; i < clamped; ++i) order[i] = std::uint32_t(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return callerFace[storage.clampedFaces[a]] < callerFace[storage.clampedFaces[b]];
+    });
+    Buffer<std::uint32_t> faces(clamped);
+    Buffer<glm::vec3> normals(clamped);
+    for (std::size_t i = 0; i < clamped; ++i) {
+        faces[i] = callerFace[storage.clampedFaces[order[i]]];
+        normals[i] = storage.clampedNormals[order[i]];
+    }
+    storage.clampedFaces.swap(faces);
+    storage.clampedNormals.swap(normals);
+}
+
+}  // namespace bsnormal::detail
