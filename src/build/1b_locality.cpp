@@ -21,6 +21,18 @@ std::uint32_t spreadBits(std::uint32_t x) {
     return x;
 }
 
+// Where an item is gathered (or written) at random: started kAhead items before it is needed,
+// so that several cache misses are in flight at once.
+constexpr std::size_t kAhead = 16;
+template <class T>
+void prefetch(const T* p, bool write = false) {
+    if (write) {
+        for (std::size_t line = 0; line < sizeof(T); line += 64) __builtin_prefetch(reinterpret_cast<const char*>(p) + line, 1);
+    } else {
+        __builtin_prefetch(p);
+    }
+}
+
 constexpr int kAxisBits = 10;
 constexpr int kDigitBits = 10;  // three passes of the radix sort, 1024 buckets each (fit in L1)
 
@@ -55,21 +67,28 @@ LocalityOrder localityOrder(const MeshView& mesh, unsigned threads) {
     const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});
     const double cells = double(1u << kAxisBits);
     const double scale = extent > 0.0 ? cells / extent : 0.0;
+    // Each vertex's code, in one pass over the positions; a face takes its first vertex's: one
+    // gather a face instead of three positions (the centroids' gathers were most of this step).
+    Buffer<std::uint32_t> vertexCode(vertexCount);
+    forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t v = begin; v < end; ++v) {
+            std::uint32_t code = 0;
+            for (int a = 0; a < 3; ++a) {
+                const double cell = std::clamp((double(mesh.positions[v][a]) - lo[a]) * scale, 0.0, cells - 1.0);
+                code |= spreadBits(std::uint32_t(cell)) << a;
+            }
+            vertexCode[v] = code;
+        }
+    });
     // Key and face in one word: the radix sort on the key's bits keeps equal keys in face order.
     Buffer<std::uint64_t> keyed(faceCount);
     forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
-            const glm::uvec3& t = mesh.triangles[f];
-            std::uint32_t code = 0;
-            for (int a = 0; a < 3; ++a) {
-                const double centroid =
-                    (double(mesh.positions[t[0]][a]) + mesh.positions[t[1]][a] + mesh.positions[t[2]][a]) / 3.0;
-                const double cell = std::clamp((centroid - lo[a]) * scale, 0.0, cells - 1.0);
-                code |= spreadBits(std::uint32_t(cell)) << a;
-            }
-            keyed[f] = (std::uint64_t(code) << 32) | f;
+            if (f + kAhead < end) prefetch(&vertexCode[mesh.triangles[f + kAhead][0]]);
+            keyed[f] = (std::uint64_t(vertexCode[mesh.triangles[f][0]]) << 32) | f;
         }
     });
+    Buffer<std::uint32_t>().swap(vertexCode);
     {
         Buffer<std::uint64_t> other(faceCount);
         for (int shift = 0; shift < 3 * kAxisBits; shift += kDigitBits) {
@@ -93,6 +112,13 @@ LocalityOrder localityOrder(const MeshView& mesh, unsigned threads) {
     out.triangles.resize(faceCount);
     std::uint32_t next = 0;
     for (std::size_t i = 0; i < faceCount; ++i) {
+        // The caller's triangles and the vertices' new names are gathered at random: fetched
+        // ahead, the triangle two steps before its vertices.
+        if (i + 2 * kAhead < faceCount) prefetch(&mesh.triangles[out.callerFace[i + 2 * kAhead]]);
+        if (i + kAhead < faceCount) {
+            const glm::uvec3& t = mesh.triangles[out.callerFace[i + kAhead]];
+            for (int k = 0; k < 3; ++k) prefetch(&renamed[t[k]]);
+        }
         const glm::uvec3& t = mesh.triangles[out.callerFace[i]];
         for (int k = 0; k < 3; ++k) {
             std::uint32_t& v = renamed[t[k]];
@@ -117,7 +143,10 @@ void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> ca
     {
         Buffer<CubicFace> records(storage.cubic.size());
         forEachChunk(threads, callerFace.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t i = begin; i < end; ++i) records[callerFace[i]] = storage.cubic[i];
+            for (std::size_t i = begin; i < end; ++i) {
+                if (i + kAhead < end) prefetch(&records[callerFace[i + kAhead]], true);  // both lines
+                records[callerFace[i]] = storage.cubic[i];
+            }
         });
         storage.cubic.swap(records);
     }

@@ -1,9 +1,10 @@
 #pragma once
-// Step 1b, Method::Cubic only: a cache-friendly internal order for meshes whose faces and vertices
-// come in no spatial order (docs/method.md, section 13, "Locality order"). Every later step gathers per-vertex and
-// per-face data through the triangles; on an incoherent mesh of millions of faces each of those
-// reads misses the cache. The build then runs on a renumbered copy (faces in Morton order of their
-// centroids, vertices in order of first use) and its records are put back at the caller's faces.
+// Step 1b, Method::Cubic only: a cache-friendly internal order for meshes whose faces and
+// vertices come in no spatial order (docs/method.md, section 13, "Locality order"). Every later
+// step gathers per-vertex and per-face data through the triangles; on an incoherent mesh of
+// millions of faces each of those reads misses the cache. The build then runs on a renumbered
+// copy (faces in Morton order of their first vertices, vertices in order of first use) and its
+// records are put back at the caller's faces.
 
 #include "common/buffer.hpp"
 #include "eval/records.hpp"
@@ -42,7 +43,7 @@ struct LocalityOrder {
     void releaseMesh();
 };
 
-/// The faces sorted by the Morton code of their centroids (10 bits an axis over the bounding
+/// The faces sorted by the Morton code of their first vertex (10 bits an axis over the bounding
 /// cube of the positions), equal codes in the caller's order (a stable radix sort: the order is a
 /// function of the mesh alone, not of `threads`).
 LocalityOrder localityOrder(const MeshView& mesh, unsigned threads = 1);

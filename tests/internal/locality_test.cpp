@@ -108,7 +108,7 @@ TEST_CASE("Locality: the order renumbers the same mesh, faces by Morton code, ve
             ordered += glm::length(centroid(positions, order.triangles[i]) - centroid(positions, order.triangles[i - 1]));
             shuffled += glm::length(centroid(mesh.positions, mesh.triangles[i]) - centroid(mesh.positions, mesh.triangles[i - 1]));
         }
-        CHECK(ordered * 10.0 < shuffled);
+        CHECK(ordered * 5.0 < shuffled);
     }
 }
 
