@@ -19,8 +19,9 @@
 
 namespace bsnormal::detail {
 
-/// Below this many faces a mesh's arrays stay in the cache whatever its order: never reordered.
-inline constexpr std::size_t kLocalityFewestFaces = std::size_t(1) << 16;
+/// Below this many faces a mesh is never reordered: shuffled tori of 1K-16K faces built as fast
+/// reordered as not (their arrays stay in the caches), at 64K reordered 1.3x faster.
+inline constexpr std::size_t kLocalityFewestFaces = std::size_t(1) << 14;
 /// Consecutive faces whose first vertices lie further apart than this (in vertex indices: 48 KB
 /// of positions) jump: their data share no cache lines, nor likely pages.
 inline constexpr std::uint32_t kLocalityWindow = 4096;

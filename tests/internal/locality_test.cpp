@@ -46,7 +46,8 @@ TEST_CASE("Locality: only large meshes whose consecutive faces mostly jump are r
     CHECK(wantsLocalityOrder(shuffledMesh(grid, false, true, 2).triangles));  // the faces alone
     CHECK(wantsLocalityOrder(shuffledMesh(grid, true, false, 3).triangles));  // the vertices alone
     // A small shuffled mesh stays in the caller's order: its arrays are in the cache anyway.
-    const Mesh small = suite::torus(128, 64).mesh;  // 16384 faces
+    const Mesh small = suite::torus(64, 64).mesh;  // 8192 faces
+    REQUIRE(small.triangles.size() < kLocalityFewestFaces);
     CHECK_FALSE(wantsLocalityOrder(shuffledMesh(small, true, true, 4).triangles));
     // The threshold: faces 1 .. n - 1 each jump (n - 1 jumps), the rest do not. A quarter of the
     // faces jumping is still coherent, one more is not; a jump of exactly the window is none.
