@@ -94,6 +94,52 @@ glm::dvec3 roundedToFloat(const glm::dvec3& v) {
     return {r[0], r[1], r[2]};
 }
 
+// The rule that keeps a joined edge continuous (docs/method.md, section 10, "Joined edges stay
+// above both faces"). On an edge the cubic is the edge's curve alone (the centre control and the
+// correction do not reach it), read by both faces from the same stored pair; a face whose blend
+// points below its plane lifts it (eval/blend.hpp, finishClamped), so a curve below one face's
+// plane and not the other's would be lifted by one face only: a gap. Both end normals lie above
+// both faces (the fold rule), and a half-space is convex, so scaling the two offsets toward zero
+// (toward Phong's chord) by the largest s in [0, 1] that keeps the four Bernstein coefficients of
+// the curve's component along each face normal at least kJoinedEdgeMargin plus the int16 rounding
+// keeps the curve above both planes: no lift touches the edge. Edges whose curve stays above are
+// left alone (bit for bit), as are those with an end normal below the margin (no s helps there).
+constexpr double kJoinedEdgeMargin = 1e-4;
+
+template <class Computes, class Normal>
+void keepJoinedEdgesAbove(CubicControls& out, const FaceGeometry& geometry, unsigned threads, std::size_t cornerCount,
+                          const Computes& computes, const Buffer<std::uint32_t>& joined, const Normal& normal) {
+    // The int16 rounding (step 7: units of the largest component / 32767, which scaling only
+    // lowers) moves a stored offset by at most half a unit per component: at most sqrt(3) units
+    // along a unit normal, with room for the float rounding of the scale.
+    Buffer<double> largest(chunkCount(threads, out.edgePairs.size()), 0.0);
+    forEachChunk(threads, out.edgePairs.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        for (std::size_t i = begin; i < end; ++i)
+            for (int k = 0; k < 3; ++k) largest[chunk] = std::max(largest[chunk], std::abs(out.edgePairs[i][k]));
+    });
+    const double unit = *std::max_element(largest.begin(), largest.end()) / double(kInt16Max);
+    const double floor = kJoinedEdgeMargin + std::sqrt(3.0) * unit;
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c) {
+            if (!computes(c) || joined[c] == kNone) continue;
+            const glm::dvec3 ends[2] = {normal(c), normal(nextCorner(std::uint32_t(c)))};
+            glm::dvec3* offsets = &out.edgePairs[2 * std::size_t(out.pairOf[c])];
+            double s = 1.0;
+            bool endsAbove = true;
+            for (const glm::dvec3& ng : {geometry.normal[c / 3], geometry.normal[joined[c] / 3]})
+                for (int side = 0; side < 2; ++side) {
+                    const double base = glm::dot(ends[side], ng), along = glm::dot(offsets[side], ng);
+                    endsAbove = endsAbove && base >= kJoinedEdgeMargin;
+                    // s = 0 stores exact zeros: no rounding to allow for there.
+                    if (along < 0.0 && base + along < floor) s = std::min(s, std::max(0.0, (base - floor) / -along));
+                }
+            if (!endsAbove || s >= 1.0) continue;
+            offsets[0] *= s;
+            offsets[1] *= s;
+        }
+    });
+}
+
 }  // namespace
 
 glm::dvec3 cubicCornerNormal(const Fans& fans, std::size_t corner) {
@@ -378,6 +424,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             out.reversed[c] = 1;
         }
     });
+    keepJoinedEdgesAbove(out, geometry, threads, cornerCount, computes, joined, normal);
     Buffer<glm::dvec3>().swap(pnStep);  // the edge controls were its last reader: freed before the correction's array
 
     // The centre rule's fade: the largest angle between the face's corner normals.

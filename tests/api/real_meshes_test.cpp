@@ -172,11 +172,13 @@ bool lifted(const glm::vec3& n, const glm::dvec3& ng) { return glm::dot(glm::dve
 }  // namespace
 
 // After the fold rule every vertex normal is above its faces, so a Phong or PN blend never needs
-// lifting; only the B-spline's edge terms and the cubic's edge controls can still dip below a face
-// (along edges with a large dihedral angle), and only there, and only for BSpline and Cubic, a
-// joined edge is checked short of the lifted points.
+// lifting; only the B-spline's edge terms can still dip below a face on a joined edge (along edges
+// with a large dihedral angle), and only there, and only for BSpline, a joined edge is checked
+// short of the lifted points. The cubic's edge controls are kept above both faces of every joined
+// edge (docs/method.md, section 10), so its joined edges are checked everywhere: beetle, dolphins
+// and magnolia had gaps of up to 20 degrees there before (with uniform or area weighting).
 TEST_CASE("Real meshes: every method interpolates its vertex normals at every corner and is continuous across "
-          "every edge it joins, except where a B-spline or cubic blend is lifted above its face",
+          "every edge it joins, except where a B-spline blend is lifted above its face",
           "[real][properties]") {
     std::vector<std::filesystem::path> files = {test::suzanne()};
     for (const auto& entry : std::filesystem::directory_iterator(test::meshDir()))
@@ -211,7 +213,7 @@ TEST_CASE("Real meshes: every method interpolates its vertex normals at every co
                     for (float t = 0.0f; t <= 1.0f; t += 0.125f) {
                         const glm::vec3 a = field.evaluateNormal(e.face[0], test::edgeBarycentric(e.from[0], e.to[0], t));
                         const glm::vec3 b = field.evaluateNormal(e.face[1], test::edgeBarycentric(e.from[1], e.to[1], t));
-                        if ((method == Method::BSpline || method == Method::Cubic) && (lifted(a, n0) || lifted(b, n1))) {
+                        if (method == Method::BSpline && (lifted(a, n0) || lifted(b, n1))) {
                             anyLifted = true;
                             continue;
                         }

@@ -9,9 +9,11 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 using namespace bsnormal;
 
@@ -235,4 +237,59 @@ TEST_CASE("Held-out assets: decimated ones keep dense vertices, bunny_lowres lie
     }
     // Held out means apart: none of them is among the real assets' files.
     CHECK_THROWS(suite::loadCoarseAsset(kData / "realasset", "skull", 500));
+}
+
+namespace {
+
+// The largest angle (degrees) between the two faces' normals along the edges `field` joins,
+// `samples` points an edge from each face, and the number of joined edges.
+std::pair<double, std::size_t> joinedEdgeGap(const Mesh& mesh, const NormalField& field, int samples) {
+    double worst = 0.0;
+    std::size_t joined = 0;
+    for (const suite::EdgeSides& e : suite::sharedEdges(mesh)) {
+        if (!e.consistent() || !suite::joins(field, e)) continue;
+        ++joined;
+        for (int i = 0; i < samples; ++i) {
+            const float t = float(i) / float(samples - 1);
+            glm::dvec3 n[2];
+            for (int s = 0; s < 2; ++s) {
+                float w[3] = {0.0f, 0.0f, 0.0f};
+                w[e.from[s]] = 1.0f - t;
+                w[e.to[s]] = t;
+                n[s] = glm::dvec3(field.evaluateNormal(e.face[s], {w[1], w[2]}));
+            }
+            worst = std::max(worst, degreesBetween(n[0], n[1]));
+        }
+    }
+    return {worst, joined};
+}
+
+}  // namespace
+
+// On a joined edge the cubic is the edge's curve alone, shared by both faces; where that curve
+// dipped below one face's plane, that face alone lifted it (docs/method.md, section 10, "Joined
+// edges stay above both faces"): 3.3 degrees on skull_2000 with uniform weighting and 5.4 on
+// armadillo_250 with area weighting before the edge controls were kept above both faces.
+TEST_CASE("Held-out assets: the default cubic is continuous on every edge it joins with every weighting, the folds of "
+          "skull_2000 (uniform) and armadillo_250 (area) included",
+          "[realasset]") {
+    std::size_t checked = 0;
+    for (const suite::RealAssetFamily& family : suite::heldOutFamilies())
+        for (int size : family.sizes) {
+            const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / family.folder, family.name, size);
+            for (const VertexWeighting weighting : {VertexWeighting::Uniform, VertexWeighting::Area, VertexWeighting::Angle})
+                for (const bool baked : {false, true}) {
+                    const Mesh& mesh = baked ? asset.baked : asset.computed;
+                    const NormalField field = NormalField::build(baked ? mesh.view() : mesh.viewWithoutNormals(),
+                                                                 {Method::Cubic, weighting, family.creaseDegrees});
+                    // Densest on the two rows that had a gap; 33 points an edge elsewhere.
+                    const bool named = (family.name == "skull" && size == 2000) || (family.name == "armadillo" && size == 250);
+                    const auto [gap, joined] = joinedEdgeGap(mesh, field, named ? 257 : 33);
+                    INFO(family.meshName(size) << ", weighting " << int(weighting) << ", baked " << baked);
+                    CHECK(4 * joined > 3 * (3 * asset.computed.triangles.size() / 2));  // the fold rule unjoins a few
+                    CHECK(gap <= 1e-3);
+                    checked += joined;
+                }
+        }
+    CHECK(checked > 50000);
 }
