@@ -41,12 +41,16 @@ std::size_t differences(const NormalField& a, const NormalField& b) {
     return count;
 }
 
-// The same surface with its vertices and its faces in random order (files are not in memory order).
-Mesh shuffled(const Mesh& mesh, std::uint64_t seed) {
+// The mesh with its vertices and its faces in random order, seeded: face i of the copy is the
+// mesh's face faceOf[i], its corners in the same order.
+Mesh shuffledFaces(const Mesh& mesh, std::uint64_t seed, std::vector<std::uint32_t>& faceOf) {
     std::mt19937_64 random(seed);
     std::vector<std::uint32_t> newIndex(mesh.positions.size());
     std::iota(newIndex.begin(), newIndex.end(), 0u);
     std::shuffle(newIndex.begin(), newIndex.end(), random);
+    faceOf.resize(mesh.triangles.size());
+    std::iota(faceOf.begin(), faceOf.end(), 0u);
+    std::shuffle(faceOf.begin(), faceOf.end(), random);
     Mesh out;
     out.positions.resize(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.positions[newIndex[v]] = mesh.positions[v];
@@ -54,9 +58,17 @@ Mesh shuffled(const Mesh& mesh, std::uint64_t seed) {
         out.normals.resize(mesh.normals.size());
         for (std::size_t v = 0; v < mesh.normals.size(); ++v) out.normals[newIndex[v]] = mesh.normals[v];
     }
-    for (const glm::uvec3& t : mesh.triangles) out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
-    std::shuffle(out.triangles.begin(), out.triangles.end(), random);
+    for (const std::uint32_t f : faceOf) {
+        const glm::uvec3& t = mesh.triangles[f];
+        out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
+    }
     return out;
+}
+
+// The same surface with its vertices and its faces in random order (files are not in memory order).
+Mesh shuffled(const Mesh& mesh, std::uint64_t seed) {
+    std::vector<std::uint32_t> faceOf;
+    return shuffledFaces(mesh, seed, faceOf);
 }
 
 // A torus with what exercises the rare paths: degenerate faces (a vertex moved onto its
@@ -315,34 +327,6 @@ TEST_CASE("Parallel build and refit: meshes with boundaries, non-manifold edges,
             CHECK(differences(reference, NormalField::build(pose.viewWithoutNormals(), topology, two)) == 0);
         }
 }
-
-namespace {
-
-// The mesh with its vertices and its faces in random order, seeded: face i of the copy is the
-// mesh's face faceOf[i], its corners in the same order.
-Mesh shuffledFaces(const Mesh& mesh, std::uint64_t seed, std::vector<std::uint32_t>& faceOf) {
-    std::mt19937_64 random(seed);
-    std::vector<std::uint32_t> newIndex(mesh.positions.size());
-    std::iota(newIndex.begin(), newIndex.end(), 0u);
-    std::shuffle(newIndex.begin(), newIndex.end(), random);
-    faceOf.resize(mesh.triangles.size());
-    std::iota(faceOf.begin(), faceOf.end(), 0u);
-    std::shuffle(faceOf.begin(), faceOf.end(), random);
-    Mesh out;
-    out.positions.resize(mesh.positions.size());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.positions[newIndex[v]] = mesh.positions[v];
-    if (!mesh.normals.empty()) {
-        out.normals.resize(mesh.normals.size());
-        for (std::size_t v = 0; v < mesh.normals.size(); ++v) out.normals[newIndex[v]] = mesh.normals[v];
-    }
-    for (const std::uint32_t f : faceOf) {
-        const glm::uvec3& t = mesh.triangles[f];
-        out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
-    }
-    return out;
-}
-
-}  // namespace
 
 // Step 1b (src/build/1b_locality.cpp): the Cubic build of a large shuffled mesh runs on a renumbered
 // copy and puts the records back at the caller's faces. 73728 faces: above the size it reorders at.
