@@ -139,17 +139,28 @@ LocalityOrder localityOrder(const MeshView& mesh, unsigned threads) {
     return out;
 }
 
+namespace {
+
+// Record i of `records` moved to face callerFace[i].
+template <class Record>
+void moveToCallerFaces(Buffer<Record>& records, std::span<const std::uint32_t> callerFace, unsigned threads) {
+    Buffer<Record> moved(records.size());
+    forEachChunk(threads, callerFace.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t i = begin; i < end; ++i) {
+            if (i + kAhead < end) prefetch(&moved[callerFace[i + kAhead]], true);  // every line of it
+            moved[callerFace[i]] = records[i];
+        }
+    });
+    records.swap(moved);
+}
+
+}  // namespace
+
 void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads) {
-    {
-        Buffer<CubicFace> records(storage.cubic.size());
-        forEachChunk(threads, callerFace.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t i = begin; i < end; ++i) {
-                if (i + kAhead < end) prefetch(&records[callerFace[i + kAhead]], true);  // both lines
-                records[callerFace[i]] = storage.cubic[i];
-            }
-        });
-        storage.cubic.swap(records);
-    }
+    // Phong's records index its vertex normals, numbered by fan in the renumbered mesh: they stay
+    // so (the normals are per fan, whatever the numbering), only the records move.
+    if (storage.method == Method::Cubic) moveToCallerFaces(storage.cubic, callerFace, threads);
+    if (storage.method == Method::Phong) moveToCallerFaces(storage.phong, callerFace, threads);
     // The clamped faces' list stays sorted by face, now the caller's.
     const std::size_t clamped = storage.clampedFaces.size();
     if (clamped == 0) return;

@@ -1,5 +1,5 @@
 #pragma once
-// Step 1b, Method::Cubic only: a cache-friendly internal order for meshes whose faces and
+// Step 1b, Method::Cubic and Phong: a cache-friendly internal order for meshes whose faces and
 // vertices come in no spatial order (docs/method.md, section 13, "Locality order"). Every later
 // step gathers per-vertex and per-face data through the triangles; on an incoherent mesh of
 // millions of faces each of those reads misses the cache. The build then runs on a renumbered
@@ -49,8 +49,8 @@ struct LocalityOrder {
 /// function of the mesh alone, not of `threads`).
 LocalityOrder localityOrder(const MeshView& mesh, unsigned threads = 1);
 
-/// A Cubic field built on the renumbered mesh, its records (and its clamped faces' list) moved to
-/// the caller's face numbers.
+/// A Cubic or Phong field built on the renumbered mesh, its records (and its clamped faces' list)
+/// moved to the caller's face numbers.
 void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

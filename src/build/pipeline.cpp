@@ -114,6 +114,7 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
     if (options.method == Method::Phong || options.method == Method::PN) Buffer<double>().swap(geometry.area);
     switch (options.method) {
     case Method::Phong:
+        if (order) order->releaseMesh();  // its records read the fans and face normals alone
         buildPhongRecords(*storage, fans, geometry, threads);
         break;
     case Method::PN:
@@ -138,10 +139,10 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
 std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Options& options,
                                                 const PreparedTopology* given) {
     validate(caller, options, given == nullptr);
-    // Step 1b: the cubic on an incoherent mesh builds on a renumbered copy. Its edges are others
-    // than a prepared topology's: they are built from the copy (such a refit is no faster than a
-    // fresh build, and its field still the fresh build's, which reorders the same way).
-    if (options.method == Method::Cubic && wantsLocalityOrder(caller.triangles)) {
+    // Step 1b: the cubic and Phong on an incoherent mesh build on a renumbered copy. Its edges are
+    // others than a prepared topology's: they are built from the copy (such a refit is no faster
+    // than a fresh build, and its field still the fresh build's, which reorders the same way).
+    if ((options.method == Method::Cubic || options.method == Method::Phong) && wantsLocalityOrder(caller.triangles)) {
         const unsigned threads = resolveThreads(options.threads);
         LocalityOrder order = localityOrder(caller, threads);
         std::unique_ptr<FieldStorage> storage = buildValidated(order.view(), options, nullptr, &order);

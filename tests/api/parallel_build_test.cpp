@@ -330,15 +330,16 @@ TEST_CASE("Parallel build and refit: meshes with boundaries, non-manifold edges,
 
 // Step 1b (src/build/1b_locality.cpp): the Cubic build of a large shuffled mesh runs on a renumbered
 // copy and puts the records back at the caller's faces. 73728 faces: above the size it reorders at.
-TEST_CASE("Locality order: a large shuffled mesh gives the unshuffled field at each of its faces, Cubic",
+TEST_CASE("Locality order: a large shuffled mesh gives the unshuffled field at each of its faces, Cubic and Phong",
           "[parallel]") {
     const Mesh torus = suite::irregularTorus(256, 144, 8).mesh;
     REQUIRE(torus.triangles.size() >= 65536);
     std::vector<std::uint32_t> faceOf;
     const Mesh mixed = shuffledFaces(torus, 12, faceOf);
+    for (const Method method : {Method::Cubic, Method::Phong})
     for (const bool supplied : {false, true}) {
-        INFO("supplied " << supplied);
-        Options options{Method::Cubic};
+        INFO(toString(method) << ", supplied " << supplied);
+        Options options{method};
         options.threads = 1;
         const NormalField a = NormalField::build(supplied ? torus.view() : torus.viewWithoutNormals(), options);
         const NormalField b = NormalField::build(supplied ? mixed.view() : mixed.viewWithoutNormals(), options);
@@ -356,8 +357,8 @@ TEST_CASE("Locality order: a large shuffled mesh gives the unshuffled field at e
     }
 }
 
-TEST_CASE("Locality order: a large shuffled mesh's Cubic field is the same bits for threads 1, 2, 0 and its refits, "
-          "broken faces and folded normals included",
+TEST_CASE("Locality order: a large shuffled mesh's Cubic and Phong fields are the same bits for threads 1, 2, 0 and "
+          "their refits, broken faces and folded normals included",
           "[parallel]") {
     // hardTorus's defects on 73728 faces: degenerate and flipped faces, supplied normals that fold.
     Mesh hard = suite::irregularTorus(256, 144, 9).mesh;
@@ -367,10 +368,11 @@ TEST_CASE("Locality order: a large shuffled mesh's Cubic field is the same bits 
     std::vector<std::uint32_t> faceOf;
     const Mesh mixed = shuffledFaces(hard, 13, faceOf);
     const Topology topology(mixed.triangles, mixed.positions.size());
+    for (const Method method : {Method::Cubic, Method::Phong})
     for (const bool supplied : {false, true}) {
-        INFO("supplied " << supplied);
+        INFO(toString(method) << ", supplied " << supplied);
         const MeshView view = supplied ? mixed.view() : mixed.viewWithoutNormals();
-        Options options{Method::Cubic};
+        Options options{method};
         options.threads = 1;
         const NormalField reference = NormalField::build(view, options);
         for (const unsigned threads : {1u, 2u, 0u}) {

@@ -133,3 +133,26 @@ TEST_CASE("Locality: the records and the clamped faces go back to the caller's f
     CHECK(storage.clampedNormals[1] == glm::vec3(0.0f));
     CHECK(storage.clampedNormals[2] == glm::vec3(1.0f));
 }
+
+TEST_CASE("Locality: Phong's records go back to the caller's faces, their vertex normals left in place", "[locality]") {
+    FieldStorage storage;
+    storage.method = Method::Phong;
+    storage.faceCount = 4;
+    storage.phong.resize(4);
+    storage.vertexNormals.resize(6);
+    for (std::uint32_t i = 0; i < 6; ++i) storage.vertexNormals[i] = glm::vec4(float(i), 0.0f, 0.0f, 0.0f);
+    for (std::uint32_t i = 0; i < 4; ++i) storage.phong[i] = PhongFace{{i, i + 1, i + 2}};
+    storage.phong[3].normalIndex[0] |= PhongFace::kClampBit;
+    storage.clampedFaces = {3};
+    storage.clampedNormals = {glm::vec3(3.0f)};
+    const std::vector<std::uint32_t> callerFace = {2, 3, 0, 1};
+    restoreCallerOrder(storage, callerFace, 2);
+    for (std::uint32_t i = 0; i < 4; ++i) {
+        CHECK(storage.phong[callerFace[i]].index(0) == i);
+        CHECK(storage.phong[callerFace[i]].index(2) == i + 2);
+    }
+    CHECK(storage.phong[1].clamped());
+    CHECK(storage.vertexNormals[5].x == 5.0f);
+    CHECK(std::vector<std::uint32_t>(storage.clampedFaces.begin(), storage.clampedFaces.end()) ==
+          std::vector<std::uint32_t>{1});
+}
