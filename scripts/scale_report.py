@@ -230,6 +230,20 @@ def main():
             cells += ["-", "-"] if run is None else [f"{run['peak_bytes_per_face']:.0f}", f"{run['field_bytes_per_face']:.0f}"]
         w(f"| {faces} | " + " | ".join(cells) + " |")
     w("")
+    shuffled = [m for m in METHODS if any(build(m, 1, f, 1) for f in sizes)]
+    if shuffled:
+        w("The shuffled torus, 1 thread (Cubic and Phong from 2^14 faces build on step 1b's renumbered copy,")
+        w("alive through their largest steps):")
+        w("")
+        w("| faces | " + " | ".join(f"{m} shuffled peak" for m in shuffled) + " |")
+        w("|---" * (len(shuffled) + 1) + "|")
+        for faces in sizes:
+            cells = []
+            for m in shuffled:
+                run = build(m, 1, faces, 1)
+                cells.append("-" if run is None else f"{run['peak_bytes_per_face']:.0f}")
+            w(f"| {faces} | " + " | ".join(cells) + " |")
+        w("")
 
     # ---- Refit
     w("## Refits")
