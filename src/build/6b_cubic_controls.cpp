@@ -112,12 +112,8 @@ void keepJoinedEdgesAbove(CubicControls& out, const FaceGeometry& geometry, unsi
     // The int16 rounding (step 7: units of the largest component / 32767, which scaling only
     // lowers) moves a stored offset by at most half a unit per component: at most sqrt(3) units
     // along a unit normal, with room for the float rounding of the scale.
-    Buffer<double> largest(chunkCount(threads, out.edgePairs.size()), 0.0);
-    forEachChunk(threads, out.edgePairs.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        for (std::size_t i = begin; i < end; ++i)
-            for (int k = 0; k < 3; ++k) largest[chunk] = std::max(largest[chunk], std::abs(out.edgePairs[i][k]));
-    });
-    const double unit = *std::max_element(largest.begin(), largest.end()) / double(kInt16Max);
+    const double unit =
+        largestComponent(threads, out.edgePairs.size(), [&](std::size_t i) { return out.edgePairs[i]; }) / double(kInt16Max);
     const double floor = kJoinedEdgeMargin + std::sqrt(3.0) * unit;
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {

@@ -138,21 +138,6 @@ double lowestVertexNormal(const FieldStorage& storage, const PhongFace& record, 
     return lowest;
 }
 
-// The largest absolute component of vector(i) over i in [0, count), as a double, chunk by chunk:
-// a maximum does not depend on where the chunks are cut. 0 for no items. The meshes' int16 and
-// int8 scales (BSpline's edge details, Cubic's edge controls) come from it.
-template <class Vector>
-double largestComponent(unsigned threads, std::size_t count, Vector&& vector) {
-    Buffer<double> largest(chunkCount(threads, count), 0.0);
-    forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        for (std::size_t i = begin; i < end; ++i) {
-            const auto v = vector(i);
-            for (int k = 0; k < 3; ++k) largest[chunk] = std::max(largest[chunk], std::abs(double(v[k])));
-        }
-    });
-    return *std::max_element(largest.begin(), largest.end());
-}
-
 }  // namespace
 
 void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsigned threads) {
