@@ -184,10 +184,11 @@ std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32
     return edges;
 }
 
-double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate) {
+double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate, int samples) {
     double worst = 0.0;
     for (const EdgeSides& e : edges)
-        for (double t = 0.0; t <= 1.0; t += 0.125) {
+        for (int i = 0; i < samples; ++i) {
+            const double t = double(i) / double(samples - 1);
             glm::dvec3 n[2];
             for (int s = 0; s < 2; ++s) {
                 double w[3];

@@ -77,8 +77,10 @@ bool joins(const NormalField& field, const EdgeSides& e);
 /// faces in `faces` (all when empty), dihedral angle at most `creaseDegrees`.
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees);
 
-/// Largest angle (degrees) between the two faces' normals at the same point of a smooth edge.
-double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
+/// Largest angle (degrees) between the two faces' normals at the same point of a smooth edge, at
+/// `samples` (>= 2) points an edge evenly spaced from end to end (9: every eighth of it).
+double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate,
+                      int samples = 9);
 
 /// Largest angle (degrees) between the normal one face around a vertex gives at that vertex and
 /// the first face's (not pairwise: two faces 80 degrees apart on either side of the first count

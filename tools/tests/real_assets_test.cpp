@@ -14,6 +14,7 @@
 #include <numbers>
 #include <random>
 #include <utility>
+#include <vector>
 
 using namespace bsnormal;
 
@@ -242,26 +243,13 @@ TEST_CASE("Held-out assets: decimated ones keep dense vertices, bunny_lowres lie
 namespace {
 
 // The largest angle (degrees) between the two faces' normals along the edges `field` joins,
-// `samples` points an edge from each face, and the number of joined edges.
+// `samples` points an edge from each face (suite::continuityJump), and the number of joined edges.
 std::pair<double, std::size_t> joinedEdgeGap(const Mesh& mesh, const NormalField& field, int samples) {
-    double worst = 0.0;
-    std::size_t joined = 0;
-    for (const suite::EdgeSides& e : suite::sharedEdges(mesh)) {
-        if (!e.consistent() || !suite::joins(field, e)) continue;
-        ++joined;
-        for (int i = 0; i < samples; ++i) {
-            const float t = float(i) / float(samples - 1);
-            glm::dvec3 n[2];
-            for (int s = 0; s < 2; ++s) {
-                float w[3] = {0.0f, 0.0f, 0.0f};
-                w[e.from[s]] = 1.0f - t;
-                w[e.to[s]] = t;
-                n[s] = glm::dvec3(field.evaluateNormal(e.face[s], {w[1], w[2]}));
-            }
-            worst = std::max(worst, degreesBetween(n[0], n[1]));
-        }
-    }
-    return {worst, joined};
+    std::vector<suite::EdgeSides> joined;
+    for (const suite::EdgeSides& e : suite::sharedEdges(mesh))
+        if (e.consistent() && suite::joins(field, e)) joined.push_back(e);
+    const auto evaluate = [&](std::uint32_t face, glm::vec2 at) { return field.evaluateNormal(face, at); };
+    return {suite::continuityJump(mesh, joined, evaluate, samples), joined.size()};
 }
 
 }  // namespace
