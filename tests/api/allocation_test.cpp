@@ -143,18 +143,8 @@ TEST_CASE("Build: a 1-thread build holds at most 4x its field's bytes and 512 by
 TEST_CASE("Build: a shuffled mesh's 1-thread Cubic build, which runs on a renumbered copy, holds at most 4x its "
           "field's bytes and 512 bytes a face",
           "[ownership]") {
-    const suite::Surface torus = suite::torus(316, 158);
-    Mesh mixed;
-    std::vector<std::uint32_t> newIndex(torus.mesh.positions.size());
-    for (std::size_t v = 0; v < newIndex.size(); ++v) newIndex[v] = std::uint32_t((v * 7919) % newIndex.size());
-    mixed.positions.resize(newIndex.size());
-    for (std::size_t v = 0; v < newIndex.size(); ++v) mixed.positions[newIndex[v]] = torus.mesh.positions[v];
-    const std::size_t faceCount = torus.mesh.triangles.size();
-    for (std::size_t i = 0; i < faceCount; ++i) {
-        const glm::uvec3& t = torus.mesh.triangles[(i * 104729) % faceCount];
-        mixed.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
-    }
-    const double faces = double(faceCount);
+    const Mesh mixed = test::shuffled(suite::torus(316, 158).mesh, 5);
+    const double faces = double(mixed.triangles.size());
     Options options{Method::Cubic};
     options.threads = 1;
     const std::int64_t before = tBytes;

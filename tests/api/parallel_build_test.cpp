@@ -41,36 +41,6 @@ std::size_t differences(const NormalField& a, const NormalField& b) {
     return count;
 }
 
-// The mesh with its vertices and its faces in random order, seeded: face i of the copy is the
-// mesh's face faceOf[i], its corners in the same order.
-Mesh shuffledFaces(const Mesh& mesh, std::uint64_t seed, std::vector<std::uint32_t>& faceOf) {
-    std::mt19937_64 random(seed);
-    std::vector<std::uint32_t> newIndex(mesh.positions.size());
-    std::iota(newIndex.begin(), newIndex.end(), 0u);
-    std::shuffle(newIndex.begin(), newIndex.end(), random);
-    faceOf.resize(mesh.triangles.size());
-    std::iota(faceOf.begin(), faceOf.end(), 0u);
-    std::shuffle(faceOf.begin(), faceOf.end(), random);
-    Mesh out;
-    out.positions.resize(mesh.positions.size());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.positions[newIndex[v]] = mesh.positions[v];
-    if (!mesh.normals.empty()) {
-        out.normals.resize(mesh.normals.size());
-        for (std::size_t v = 0; v < mesh.normals.size(); ++v) out.normals[newIndex[v]] = mesh.normals[v];
-    }
-    for (const std::uint32_t f : faceOf) {
-        const glm::uvec3& t = mesh.triangles[f];
-        out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
-    }
-    return out;
-}
-
-// The same surface with its vertices and its faces in random order (files are not in memory order).
-Mesh shuffled(const Mesh& mesh, std::uint64_t seed) {
-    std::vector<std::uint32_t> faceOf;
-    return shuffledFaces(mesh, seed, faceOf);
-}
-
 // A torus with what exercises the rare paths: degenerate faces (a vertex moved onto its
 // neighbour), faces wound the other way, and supplied normals of which some point away (folds).
 Mesh hardTorus() {
@@ -93,7 +63,7 @@ std::vector<Case> cases() {
     const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;
     out.push_back({"irregular torus", torus, false, {}});
     out.push_back({"irregular torus, crease 20, area weights", torus, false, {Method::BSpline, VertexWeighting::Area, 20.0f}});
-    out.push_back({"irregular torus, shuffled", shuffled(torus, 3), false, {}});
+    out.push_back({"irregular torus, shuffled", test::shuffled(torus, 3), false, {}});
     out.push_back({"irregular torus, supplied normals", torus, true, {}});
     const Mesh hard = hardTorus();
     out.push_back({"torus with degenerate, flipped faces", hard, false, {Method::BSpline, VertexWeighting::Uniform, 180.0f}});
@@ -335,7 +305,7 @@ TEST_CASE("Locality order: a large shuffled mesh gives the unshuffled field at e
     const Mesh torus = suite::irregularTorus(256, 144, 8).mesh;
     REQUIRE(torus.triangles.size() >= 65536);
     std::vector<std::uint32_t> faceOf;
-    const Mesh mixed = shuffledFaces(torus, 12, faceOf);
+    const Mesh mixed = test::shuffled(torus, 12, &faceOf);
     for (const Method method : {Method::Cubic, Method::Phong})
     for (const bool supplied : {false, true}) {
         INFO(toString(method) << ", supplied " << supplied);
@@ -366,7 +336,7 @@ TEST_CASE("Locality order: a large shuffled mesh's Cubic and Phong fields are th
     for (std::size_t t = 5; t < hard.triangles.size(); t += 311) std::swap(hard.triangles[t][1], hard.triangles[t][2]);
     for (std::size_t v = 3; v < hard.normals.size(); v += 53) hard.normals[v] = -hard.normals[v];
     std::vector<std::uint32_t> faceOf;
-    const Mesh mixed = shuffledFaces(hard, 13, faceOf);
+    const Mesh mixed = test::shuffled(hard, 13, &faceOf);
     const Topology topology(mixed.triangles, mixed.positions.size());
     for (const Method method : {Method::Cubic, Method::Phong})
     for (const bool supplied : {false, true}) {

@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <numeric>
+#include <random>
+#include <utility>
 #include <vector>
 
 namespace bsnormal::test {
@@ -57,5 +60,31 @@ inline std::vector<glm::vec2> closedTriangleGrid(int n) {
 }
 
 using suite::isUnit;  // the suite's check, which the fuzzers use too
+
+/// The mesh with its vertices and its faces in random order, seeded (files are not in memory
+/// order): face i of the copy is the mesh's face faceOf[i] (when given), its corners in the same
+/// order.
+inline Mesh shuffled(const Mesh& mesh, std::uint64_t seed, std::vector<std::uint32_t>* faceOf = nullptr) {
+    std::mt19937_64 random(seed);
+    std::vector<std::uint32_t> newIndex(mesh.positions.size());
+    std::iota(newIndex.begin(), newIndex.end(), 0u);
+    std::shuffle(newIndex.begin(), newIndex.end(), random);
+    std::vector<std::uint32_t> order(mesh.triangles.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), random);
+    Mesh out;
+    out.positions.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) out.positions[newIndex[v]] = mesh.positions[v];
+    if (!mesh.normals.empty()) {
+        out.normals.resize(mesh.normals.size());
+        for (std::size_t v = 0; v < mesh.normals.size(); ++v) out.normals[newIndex[v]] = mesh.normals[v];
+    }
+    for (const std::uint32_t f : order) {
+        const glm::uvec3& t = mesh.triangles[f];
+        out.triangles.emplace_back(newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]);
+    }
+    if (faceOf) *faceOf = std::move(order);
+    return out;
+}
 
 }  // namespace bsnormal::test
