@@ -137,6 +137,18 @@ void countFaces(benchmark::State& state, const Mesh& mesh) {
 
 // ---- NormalField::build and refits --------------------------------------------------------------
 
+// Wall seconds of one NormalField::build(args...), the field freed inside the timing (as a
+// renderer's rebuild frees the last one).
+template <class... Args>
+double secondsToBuild(const Args&... args) {
+    const auto start = std::chrono::steady_clock::now();
+    {
+        NormalField field = NormalField::build(args...);
+        benchmark::DoNotOptimize(field);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Args: layout, faces, threads (0: all).
 void BM_ScaleBuild(benchmark::State& state, Method method) {
     const Mesh& mesh = meshFor(Layout(state.range(0)), std::size_t(state.range(1)));
@@ -185,20 +197,10 @@ void BM_Refit(benchmark::State& state, Method method) {
     double refitSeconds = 0.0, buildSeconds = 0.0;
     for (auto _ : state) {
         const MeshView pose{poses[i++ % 2], mesh.triangles};
-        auto start = std::chrono::steady_clock::now();
-        {
-            NormalField fresh = NormalField::build(pose, options);
-            benchmark::DoNotOptimize(fresh);
-        }
-        buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        buildSeconds += secondsToBuild(pose, options);
         const std::size_t before = heapNow();
         resetPeak();
-        start = std::chrono::steady_clock::now();
-        {
-            NormalField field = NormalField::build(pose, topology, options);
-            benchmark::DoNotOptimize(field);
-        }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds = secondsToBuild(pose, topology, options);
         peak = std::max(peak, peakSinceReset() - before);
         refitSeconds += seconds;
         state.SetIterationTime(seconds);
@@ -224,14 +226,7 @@ void BM_SpeedUp(benchmark::State& state, Method method) {
     all.threads = 0;
     benchmark::DoNotOptimize(NormalField::build(mesh.view(), one));
     benchmark::DoNotOptimize(NormalField::build(mesh.view(), all));
-    const auto timed = [&](const Options& options) {
-        const auto start = std::chrono::steady_clock::now();
-        {
-            NormalField field = NormalField::build(mesh.view(), options);
-            benchmark::DoNotOptimize(field);
-        }
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
+    const auto timed = [&](const Options& options) { return secondsToBuild(mesh.view(), options); };
     double oneSeconds = 0.0, allSeconds = 0.0;
     std::size_t i = 0;
     for (auto _ : state) {
