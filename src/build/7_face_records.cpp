@@ -99,13 +99,28 @@ double blossom(BernsteinCubic c, const glm::dvec3 (&q)[3]) {
 // lowest coefficient bounds the cubic there, tighter the smaller the part.
 bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
     const double anyDrop = std::max({drop[0], drop[1], drop[2]}) / 3.0;
+    // The least the cubic part must keep on a part whose corners' lambda_k are at most lambdaMax[k].
+    auto floorOn = [&](const double (&lambdaMax)[3]) {
+        double correction = 0.0;
+        for (int k = 0; k < 3; ++k) correction = std::max(correction, lambdaMax[k] * drop[k]);
+        return kSafeMargin + std::min(anyDrop, correction);
+    };
+    // The whole triangle first, where the blossoms at its corners are the coefficients themselves
+    // (each de Casteljau step at a unit weight vector picks one coefficient, exactly): most faces
+    // pass here, at a tenth of the blossoms' cost. Not finite: the blossoms decide, as before.
+    const double wholeFloor = floorOn({1.0, 1.0, 1.0});
+    bool finiteCoefficients = true, wholeAbove = true;
+    for (int i = 0; i <= 3; ++i)
+        for (int j = 0; i + j <= 3; ++j) {
+            finiteCoefficients = finiteCoefficients && std::isfinite(along[i][j]);
+            wholeAbove = wholeAbove && !(along[i][j] < wholeFloor);
+        }
+    if (finiteCoefficients && wholeAbove) return true;
     auto partStaysAbove = [&](const glm::dvec3 (&p)[3]) {
         double lambdaMax[3] = {0.0, 0.0, 0.0};  // lambda_k = weight of corner k + 2, largest at a corner of the part
         for (const glm::dvec3& x : p)
             for (int k = 0; k < 3; ++k) lambdaMax[k] = std::max(lambdaMax[k], x[(k + 2) % 3]);
-        double correction = 0.0;
-        for (int k = 0; k < 3; ++k) correction = std::max(correction, lambdaMax[k] * drop[k]);
-        const double floor = kSafeMargin + std::min(anyDrop, correction);
+        const double floor = floorOn(lambdaMax);
         for (int i = 0; i <= 3; ++i)
             for (int j = 0; i + j <= 3; ++j) {
                 glm::dvec3 q[3];
@@ -117,7 +132,7 @@ bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
             }
         return true;
     };
-    for (int parts = 1; parts <= 8; parts *= 2) {
+    for (int parts = finiteCoefficients ? 2 : 1; parts <= 8; parts *= 2) {
         const double h = 1.0 / parts;
         auto at = [&](int i, int j) { return glm::dvec3(1.0 - (i + j) * h, i * h, j * h); };
         bool above = true;
@@ -288,7 +303,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
                     drop[k] = std::max(drop[k], 1.25 * std::abs(glm::dot(stored, ng)));
                 }
             }
-            r.centre = static_cast<std::uint8_t>(std::lround(std::clamp(controls.centre[f], 0.0, 1.0) * double(kUint8Max)));
+            r.centre = static_cast<std::uint8_t>(roundHalfAway(std::clamp(controls.centre[f], 0.0, 1.0) * double(kUint8Max)));
             const glm::dvec3 centre = cubicCentreControl(n, edge, cubicCentreStep(double(r.centre) / double(kUint8Max)));
             // The cubic's component along the face normal, in Bernstein form (edge k's controls
             // are edge[2k] next to corner k and edge[2k + 1] next to corner k + 1).

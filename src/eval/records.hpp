@@ -29,9 +29,21 @@ inline constexpr float kInt16Max = 32767.0f;
 /// Full scale of BSpline's int8 skew vectors: value = stored * skew scale, |stored| <= 127.
 inline constexpr float kInt8Max = 127.0f;
 
+/// std::lround(x) (nearest, halves away from zero), bit for bit, without its library call: the
+/// build rounds 45 values a Cubic face. Exact for |x| < 2^31: the truncation t and x - t are exact
+/// there; other values (NaN included) take std::lround.
+inline long roundHalfAway(double x) {
+    if (!(std::abs(x) < 0x1p31)) return std::lround(x);
+    long t = static_cast<long>(x);
+    const double rest = x - double(t);
+    if (rest >= 0.5) ++t;
+    else if (rest <= -0.5) --t;
+    return t;
+}
+
 /// PN's mid-edge normal components: snorm16 of a value clamped to [-1, 1], and back.
 inline std::int16_t encodeSnorm16(double x) {
-    return static_cast<std::int16_t>(std::lround(std::clamp(x, -1.0, 1.0) * double(kInt16Max)));
+    return static_cast<std::int16_t>(roundHalfAway(std::clamp(x, -1.0, 1.0) * double(kInt16Max)));
 }
 inline double decodeSnorm16(std::int16_t stored) { return double(stored) / double(kInt16Max); }
 
@@ -40,7 +52,7 @@ inline double decodeSnorm16(std::int16_t stored) { return double(stored) / doubl
 /// Decoded as stored * scale.
 inline long encodeScaled(double x, float scale, float limit) {
     const long bound = long(limit);
-    return scale > 0.0f ? std::clamp(std::lround(x / double(scale)), -bound, bound) : 0l;
+    return scale > 0.0f ? std::clamp(roundHalfAway(x / double(scale)), -bound, bound) : 0l;
 }
 
 /// Phong: the indices of the face's three vertex normals in FieldStorage::vertexNormals (12

@@ -126,6 +126,24 @@ TEST_CASE("Records: each method keeps only what it reads", "[kernels][memory]") 
     CHECK(perFace(Method::Cubic) == 128.0);  // two cache lines, self-contained
 }
 
+TEST_CASE("Records: the build rounds stored values as std::lround does, halves away from zero, ties and their neighbours included", "[kernels][memory]") {
+    std::vector<double> values = {0.0, -0.0, 0.49999999999999994, -0.49999999999999994, 0x1p31, -0x1p31,
+                                  0x1p31 - 0.5, -0x1p31 + 0.5, 1e300, -1e300, 4503599627370497.0};
+    for (int k = -70000; k <= 70000; ++k) {  // every half-integer of the int16 range and beyond, and its neighbours
+        const double tie = 0.5 * k;
+        values.insert(values.end(), {tie, std::nextafter(tie, -1e9), std::nextafter(tie, 1e9)});
+    }
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> anywhere(-40000.0, 40000.0);
+    for (int i = 0; i < 100000; ++i) values.push_back(anywhere(random));
+    std::size_t differing = 0;
+    for (const double x : values) differing += detail::roundHalfAway(x) != std::lround(x) ? 1 : 0;
+    CHECK(differing == 0);
+    CHECK(detail::roundHalfAway(2.5) == 3);
+    CHECK(detail::roundHalfAway(-2.5) == -3);
+    CHECK(detail::roundHalfAway(32766.5) == 32767);
+}
+
 TEST_CASE("Cubic records: both faces of a joined edge store the same edge controls, bit for bit", "[kernels][cubic]") {
     for (const Mesh& mesh : {suite::irregularTorus(24, 8, 5).mesh, suite::jitteredIcosphere(2, 3).mesh, suite::cube(3).mesh})
         for (const bool supplied : {false, true}) {
