@@ -221,9 +221,7 @@ int main(int argc, char** argv) {
                     const MeshView view = baked ? m.view() : m.viewWithoutNormals();
                     const Options base{Method::PN, VertexWeighting::Angle, family.creaseDegrees};
                     const NormalField libPN = NormalField::build(view, base);
-                    std::vector<suite::EdgeSides> joined;
-                    for (const suite::EdgeSides& e : suite::sharedEdges(m))
-                        if (suite::joins(libPN, e)) joined.push_back(e);
+                    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(m, libPN);
                     auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual,
                                    const prototypes::PrototypeField* proto = nullptr) {
                         const Figures r = measure(m, evaluate, sample, family.creaseDegrees, libPN, joined);

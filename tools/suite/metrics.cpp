@@ -173,6 +173,13 @@ bool joins(const NormalField& field, const EdgeSides& e) {
            field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
 }
 
+std::vector<EdgeSides> joinedEdges(const Mesh& mesh, const NormalField& field) {
+    std::vector<EdgeSides> edges;
+    for (const EdgeSides& e : sharedEdges(mesh))
+        if (joins(field, e)) edges.push_back(e);
+    return edges;
+}
+
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees) {
     std::vector<bool> included(mesh.triangles.size(), faces.empty());
     for (std::uint32_t f : faces) included[f] = true;

@@ -178,13 +178,9 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     r.kink = crossEdgeKink(mesh, smoothEdges(mesh, {}, creaseDegrees), evaluate);
 
     // Continuity over the edges the field joins: both faces give the same vertex normal at both ends.
-    std::vector<EdgeSides> joined;
-    std::size_t manifold = 0;
-    for (const EdgeSides& e : sharedEdges(mesh)) {
-        if (!e.consistent()) continue;
-        ++manifold;
-        if (joins(field, e)) joined.push_back(e);
-    }
+    const std::vector<EdgeSides> joined = joinedEdges(mesh, field);
+    const std::vector<EdgeSides> shared = sharedEdges(mesh);
+    const auto manifold = std::size_t(std::count_if(shared.begin(), shared.end(), [](const EdgeSides& e) { return e.consistent(); }));
     r.c0Joined = continuityJump(mesh, joined, evaluate);
     r.unjoinedShare = manifold == 0 ? 0.0 : double(manifold - joined.size()) / double(manifold);
 

@@ -48,9 +48,7 @@ TEST_CASE("Prototypes on spot_500: corners, C0 on joined edges, PN equals the li
     for (const Case& c : cases) {
         const Mesh& mesh = *c.mesh;
         const NormalField libPN = NormalField::build(c.view, {Method::PN, VertexWeighting::Angle, 180.0f});
-        std::vector<suite::EdgeSides> joined;
-        for (const suite::EdgeSides& e : suite::sharedEdges(mesh))
-            if (suite::joins(libPN, e)) joined.push_back(e);
+        const std::vector<suite::EdgeSides> joined = suite::joinedEdges(mesh, libPN);
         REQUIRE(joined.size() > 600);
 
         for (const prototypes::Variant& v : prototypes::standardVariants()) {

@@ -245,9 +245,7 @@ namespace {
 // The largest angle (degrees) between the two faces' normals along the edges `field` joins,
 // `samples` points an edge from each face (suite::continuityJump), and the number of joined edges.
 std::pair<double, std::size_t> joinedEdgeGap(const Mesh& mesh, const NormalField& field, int samples) {
-    std::vector<suite::EdgeSides> joined;
-    for (const suite::EdgeSides& e : suite::sharedEdges(mesh))
-        if (e.consistent() && suite::joins(field, e)) joined.push_back(e);
+    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(mesh, field);
     const auto evaluate = [&](std::uint32_t face, glm::vec2 at) { return field.evaluateNormal(face, at); };
     return {suite::continuityJump(mesh, joined, evaluate, samples), joined.size()};
 }
