@@ -45,26 +45,58 @@ constexpr Exponents kExponents[10] = {{{3, 0, 0}}, {{0, 3, 0}}, {{0, 0, 3}}, {{2
 // The degree-2 Bernstein polynomial of exponents b at weights w: 2! / (b_0! b_1! b_2!) times the
 // powers, multiplied in that order; with the factors of 1 left out, which is exact: w_k w_k for
 // an exponent 2, (2 w_i) w_j (i < j) for two exponents 1.
-double bernstein2(const int b[3], const double w[3]) {
+constexpr double bernstein2(const int b[3], const double w[3]) {
     for (int k = 0; k < 3; ++k)
         if (b[k] == 2) return w[k] * w[k];
     const int i = b[0] ? 0 : 1, j = b[2] ? 2 : 1;
     return 2.0 * w[i] * w[j];
 }
 
-// The derivative of the cubic in weight a (of the 3-variable polynomial): 3 times the sum over the
-// controls with a positive exponent of a of B^2_{e - 1_a}(w) c. A term with a positive power of
-// a zero weight is an exact zero and is skipped (the correction samples edges, where one or two
-// weights are zero): the sum is bit for bit the full one's, for finite controls.
-glm::dvec3 partial(const Cubic& f, const double w[3], int a) {
-    glm::dvec3 d(0.0);
+// The derivative of the cubic in weight a (of the 3-variable polynomial) is 3 times the sum over
+// the controls with a positive exponent of a of B^2_{e - 1_a}(w) c. A term with a positive power
+// of a zero weight is an exact zero and is left out (the correction samples edges, where one or
+// two weights are zero): the sum is bit for bit the full one's, for finite controls. The terms
+// left, in the controls' order, each with its factor 3 B^2_{e - 1_a}(w): at most 3 on an edge.
+struct PartialTerms {
+    int count = 0;
+    int control[3] = {};
+    double factor[3] = {};
+};
+constexpr PartialTerms partialTerms(const double w[3], int a) {
+    PartialTerms out;
     for (int i = 0; i < 10; ++i) {
         if (kExponents[i].e[a] == 0) continue;
         int b[3] = {kExponents[i].e[0], kExponents[i].e[1], kExponents[i].e[2]};
         --b[a];
         if ((b[0] > 0 && w[0] == 0.0) || (b[1] > 0 && w[1] == 0.0) || (b[2] > 0 && w[2] == 0.0)) continue;
-        d += 3.0 * bernstein2(b, w) * f.c[std::size_t(i)];
+        out.control[out.count] = i;
+        out.factor[out.count] = 3.0 * bernstein2(b, w);
+        ++out.count;
     }
+    return out;
+}
+
+// The points of an edge the correction samples, t = 0, 1/2, 1 from corner k to corner k + 1:
+// exact weights, so the terms of the three partials there are known when compiling
+// (kEdgeTerms[k][s][a]), and their factors are the bits a product at run time would give.
+constexpr double kEdgeTs[3] = {0.0, 0.5, 1.0};
+using EdgeTerms = std::array<std::array<std::array<PartialTerms, 3>, 3>, 3>;
+constexpr EdgeTerms kEdgeTerms = [] {
+    EdgeTerms table{};
+    for (int k = 0; k < 3; ++k)
+        for (int s = 0; s < 3; ++s) {
+            double w[3] = {0.0, 0.0, 0.0};
+            w[k] = 1.0 - kEdgeTs[s];
+            w[(k + 1) % 3] = kEdgeTs[s];
+            for (int a = 0; a < 3; ++a) table[std::size_t(k)][std::size_t(s)][std::size_t(a)] = partialTerms(w, a);
+        }
+    return table;
+}();
+
+// The partial of the cubic with the terms `terms`.
+glm::dvec3 partial(const Cubic& f, const PartialTerms& terms) {
+    glm::dvec3 d(0.0);
+    for (int t = 0; t < terms.count; ++t) d += terms.factor[t] * f.c[std::size_t(terms.control[t])];
     return d;
 }
 
@@ -79,10 +111,12 @@ WeightGradients weightGradients(const glm::dvec3 p[3], const glm::dvec3& n) {
     return out;
 }
 
-// The derivative of the cubic along the in-plane direction u of a face with weight gradients g.
-glm::dvec3 directional(const Cubic& f, const WeightGradients& gradients, const double w[3], const glm::dvec3& u) {
+// The derivative of the cubic along an in-plane direction at point s of edge k, from the
+// weights' rates along it (their gradients' dot products with it).
+glm::dvec3 directional(const Cubic& f, const double rate[3], int k, int s) {
+    const auto& terms = kEdgeTerms[std::size_t(k)][std::size_t(s)];
     glm::dvec3 d(0.0);
-    for (int a = 0; a < 3; ++a) d += glm::dot(gradients.g[a], u) * partial(f, w, a);
+    for (int a = 0; a < 3; ++a) d += rate[a] * partial(f, terms[std::size_t(a)]);
     return d;
 }
 
@@ -463,7 +497,6 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
     // false when not finite. The kink target: the sum of the two cross derivatives that the
     // ends' fitted maps give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
-    constexpr double ts[3] = {0.0, 0.5, 1.0};
     auto side = [&](std::size_t c, const glm::dvec3 own[3], const glm::dvec3 other[3], const glm::dvec3& both,
                     double height, glm::dvec3 v[3]) {
         const std::size_t c1 = nextCorner(std::uint32_t(c));
@@ -471,7 +504,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(c1)] * both;
         bool ok = true;
         for (int s = 0; s < 3; ++s) {
-            const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
+            const glm::dvec3 target = kinkWeight * ((1.0 - kEdgeTs[s]) * atStart + kEdgeTs[s] * atEnd);
             v[s] = height * (0.5 * (own[s] - other[s]) - own[s] + 0.5 * target);
             ok = ok && finite(v[s]);
         }
@@ -509,15 +542,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
                 const Cubic G = cubicOf(g);
                 const WeightGradients gradientsG = weightGradients(pg, geometry.normal[g]);
-                glm::dvec3 df[3], dg[3];  // at t = ts[s] along f's direction of the edge
+                double rateF[3], rateG[3];
+                for (int a = 0; a < 3; ++a) {
+                    rateF[a] = glm::dot(gradientsF.g[a], uf);
+                    rateG[a] = glm::dot(gradientsG.g[a], ug);
+                }
+                glm::dvec3 df[3], dg[3];  // at t = kEdgeTs[s] along f's direction of the edge: g's 1 - t
                 for (int s = 0; s < 3; ++s) {
-                    double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
-                    wf[k] = 1.0 - ts[s];
-                    wf[k1] = ts[s];
-                    wg[kg] = ts[s];
-                    wg[kg1] = 1.0 - ts[s];
-                    df[s] = directional(F, gradientsF, wf, uf);
-                    dg[s] = directional(G, gradientsG, wg, ug);
+                    df[s] = directional(F, rateF, k, s);
+                    dg[s] = directional(G, rateG, kg, 2 - s);
                 }
                 glm::dvec3 v[3];
                 if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v))
