@@ -22,6 +22,16 @@ double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
 }
 
+// Whether angleDegrees(a, b) is certainly below kCubicSpreadDegrees[0], without its atan2: the
+// tangent's square below 0.0717, under tan^2(15 degrees) = 7 - 4 sqrt(3) = 0.07180 by a margin far
+// above the roundings of the cross product, atan2 and the conversion to degrees.
+static_assert(kCubicSpreadDegrees[0] == 15.0);
+bool certainlyBelowSpread(const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 cross = glm::cross(a, b);
+    const double cosine = glm::dot(a, b);
+    return cosine > 0.0 && glm::dot(cross, cross) < 0.0717 * (cosine * cosine);
+}
+
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // v, scaled down to length `limit` if longer; zero if not finite.
@@ -461,9 +471,12 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     out.centre.resize(faceCount);
     forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
+            const glm::dvec3 n[3] = {normal(3 * f), normal(3 * f + 1), normal(3 * f + 2)};
+            // An angle below the fade's start is left out: it changes neither a largest angle at
+            // or above the start nor the fade (0) where all are below. Most faces skip the atan2s.
             double spread = 0.0;
             for (int k = 0; k < 3; ++k)
-                spread = std::max(spread, angleDegrees(normal(3 * f + k), normal(3 * f + (k + 1) % 3)));
+                if (!certainlyBelowSpread(n[k], n[(k + 1) % 3])) spread = std::max(spread, angleDegrees(n[k], n[(k + 1) % 3]));
             out.centre[f] =
                 std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
         }
