@@ -290,11 +290,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // PN's derivative along each half-edge at its start, d = 2 (m - n), m the mid-edge normal:
     // side 0 toward the corner's next, side 1 toward its previous (the fit, the residual and the
-    // edge controls all read it; computed once, in parallel).
+    // edge controls all read it; computed once, in parallel). Its array becomes the correction's
+    // (9 vectors a face, the steps in the first 6): most of the correction's pages are then ones
+    // the steps already touched, and a fresh page's first touch costs more than its filling.
     auto neighbour = [](std::size_t c, int side) {
         return side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
     };
-    Buffer<glm::dvec3> pnStep(2 * cornerCount);
+    Buffer<glm::dvec3> pnStep;
+    pnStep.reserve(3 * cornerCount);
+    pnStep.resize(2 * cornerCount);
     forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t c = begin; c < end; ++c) {
             const glm::dvec3 n = normal(c);
@@ -465,7 +469,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         }
     });
     keepJoinedEdgesAbove(out, geometry, threads, cornerCount, computes, joined, normal);
-    Buffer<glm::dvec3>().swap(pnStep);  // the edge controls were its last reader: freed before the correction's array
+    out.correction = std::move(pnStep);  // the edge controls were the steps' last reader
 
     // The centre rule's fade: the largest angle between the face's corner normals.
     out.centre.resize(faceCount);
@@ -529,7 +533,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double height = glm::length(glm::cross(chord, p[(k + 2) % 3] - p[k])) / glm::length(chord);
         return height > 0.0 && std::isfinite(height) ? height : 0.0;
     };
-    parallelFill(threads, out.correction, 3 * cornerCount, glm::dvec3(0.0));
+    parallelFill(threads, out.correction, 3 * cornerCount, glm::dvec3(0.0));  // within the steps' capacity
     // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
     // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
     // face computed its own side.
