@@ -338,10 +338,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         ee = glm::dot(e, e);
         return ee > 0.0 && std::isfinite(0.5 / ee);  // else coincident ends: no direction
     };
+    // The normal equations' matrix A is symmetric bit for bit (entries (i, j) and (j, i) add the
+    // same products), so only its upper triangle is summed: a third fewer operations and a
+    // smaller array per group on one thread.
     struct Sums {
-        glm::dmat3 A{0.0};
+        double a00 = 0.0, a01 = 0.0, a02 = 0.0, a11 = 0.0, a12 = 0.0, a22 = 0.0;
         glm::dvec3 B{0.0};
         double total = 0.0;
+
+        glm::dmat3 A() const { return {a00, a01, a02, a01, a11, a12, a02, a12, a22}; }
     };
     auto addToFit = [&](std::size_t c, std::uint32_t g, Sums& sums) {
         if (geometry.degenerate(c / 3)) return;  // a face with no plane: its edges say nothing of the surface
@@ -355,13 +360,20 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
             const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
             const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
-            sums.A += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+            // A += weight (r1 r1^T + r2 r2^T), entry by entry as glm's matrices would.
+            auto add = [&](double& a, int i, int j) { a += weight * (r1[j] * r1[i] + r2[j] * r2[i]); };
+            add(sums.a00, 0, 0);
+            add(sums.a01, 0, 1);
+            add(sums.a02, 0, 2);
+            add(sums.a11, 1, 1);
+            add(sums.a12, 1, 2);
+            add(sums.a22, 2, 2);
             sums.B += weight * (y1 * r1 + y2 * r2);
         }
     };
     auto solve = [&](std::uint32_t g, const Sums& sums) {
         if (!(sums.total > 1e-9)) return glm::dmat3(0.0);  // no edge: S = 0, the edge controls follow PN alone
-        const glm::dvec3 abc = glm::inverse(sums.A + 1e-9 * glm::dmat3(1.0)) * sums.B;
+        const glm::dvec3 abc = glm::inverse(sums.A() + 1e-9 * glm::dmat3(1.0)) * sums.B;
         if (!finite(abc)) return glm::dmat3(0.0);
         return abc.x * glm::outerProduct(t1[g], t1[g]) +
                abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
