@@ -550,11 +550,39 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const int k = int(c % 3);
         return glm::normalize(glm::cross(geometry.normal[c / 3], p[(k + 1) % 3] - p[k]));
     };
-    // Two passes over the correction's array, each element written once in each (so no fill):
-    // first every joined half-edge's own face's derivative across it at t = 0, 1/2, 1 along it,
-    // each face's cubic made once (not again for each neighbour), zero elsewhere; then each
-    // joined edge, from its lower half-edge, turns its two half-edges' derivatives into their V
-    // (zero where a side has none). The same evaluations as one pass, so the same bits.
+    // Joined edge c (its lower half-edge), cg: its two half-edges' derivatives, where the pass
+    // below left them, turned into their V (zero where a side has none). g's derivatives at t
+    // along f's direction of the edge are its own at 1 - t (exact for 0, 1/2 and 1): g runs the
+    // edge the other way.
+    auto finishEdge = [&](std::size_t c, std::size_t cg) {
+        const std::size_t f = c / 3, g = cg / 3;
+        const int k = int(c % 3), kg = int(cg % 3);
+        glm::dvec3* atC = &out.correction[3 * c];
+        glm::dvec3* atG = &out.correction[3 * cg];
+        const glm::dvec3 df[3] = {atC[0], atC[1], atC[2]}, dg[3] = {atG[2], atG[1], atG[0]};
+        std::fill(atC, atC + 3, glm::dvec3(0.0));
+        std::fill(atG, atG + 3, glm::dvec3(0.0));
+        if (geometry.degenerate(f) || geometry.degenerate(g)) return;
+        glm::dvec3 pf[3], pg[3];
+        for (int i = 0; i < 3; ++i) {
+            pf[i] = position(3 * f + std::size_t(i));
+            pg[i] = position(3 * g + std::size_t(i));
+        }
+        const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
+        if (heightF == 0.0 && heightG == 0.0) return;
+        const glm::dvec3 uf = across(c, pf), ug = across(cg, pg);
+        glm::dvec3 v[3];
+        if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v)) std::copy(v, v + 3, atC);
+        // g's side, in g's direction.
+        const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
+        if (heightG > 0.0 && side(cg, dgReversed, dfReversed, ug + uf, heightG, v)) std::copy(v, v + 3, atG);
+    };
+    // The correction's array holds, per joined half-edge, first its own face's derivative across
+    // it at t = 0, 1/2, 1 along it (each face's cubic made once, not again for each neighbour),
+    // then its V; every element is written (no fill). One pass over the faces, block by block:
+    // an edge whose two faces are in one block is finished by the later of them (the other's
+    // derivatives still in cache), the others after all blocks. Which edges wait depends on the
+    // blocks, but each is computed the same way: the same bits for any thread count.
     out.correction.resize(3 * cornerCount);  // within the steps' capacity
     forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
@@ -562,55 +590,35 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             const bool any = joined[3 * f] != kNone || joined[3 * f + 1] != kNone || joined[3 * f + 2] != kNone;
             if (!any || geometry.degenerate(f)) {  // (findJoinedHalfEdges joins no degenerate face)
                 std::fill(derivatives, derivatives + 9, glm::dvec3(0.0));
-                continue;
-            }
-            glm::dvec3 p[3];
-            for (int k = 0; k < 3; ++k) p[k] = position(3 * f + k);
-            const Cubic F = cubicOf(f);
-            const WeightGradients gradients = weightGradients(p, geometry.normal[f]);
-            for (int k = 0; k < 3; ++k) {
-                const std::size_t c = 3 * f + std::size_t(k);
-                glm::dvec3* atC = derivatives + 3 * k;
-                if (joined[c] == kNone) {
-                    std::fill(atC, atC + 3, glm::dvec3(0.0));
-                    continue;
+            } else {
+                glm::dvec3 p[3];
+                for (int k = 0; k < 3; ++k) p[k] = position(3 * f + k);
+                const Cubic F = cubicOf(f);
+                const WeightGradients gradients = weightGradients(p, geometry.normal[f]);
+                for (int k = 0; k < 3; ++k) {
+                    const std::size_t c = 3 * f + std::size_t(k);
+                    glm::dvec3* atC = derivatives + 3 * k;
+                    if (joined[c] == kNone) {
+                        std::fill(atC, atC + 3, glm::dvec3(0.0));
+                        continue;
+                    }
+                    const glm::dvec3 u = across(c, p);
+                    double rate[3];
+                    for (int a = 0; a < 3; ++a) rate[a] = glm::dot(gradients.g[a], u);
+                    for (int s = 0; s < 3; ++s) atC[s] = directional(F, rate, k, s);
                 }
-                const glm::dvec3 u = across(c, p);
-                double rate[3];
-                for (int a = 0; a < 3; ++a) rate[a] = glm::dot(gradients.g[a], u);
-                for (int s = 0; s < 3; ++s) atC[s] = directional(F, rate, k, s);
+            }
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t c = 3 * f + std::size_t(k), cg = joined[c], g = cg / 3;
+                if (cg != kNone && g >= begin && (g < f || (g == f && c < cg))) finishEdge(std::min(c, cg), std::max(c, cg));
             }
         }
     });
-    // g's derivatives at t along f's direction of the edge are its own at 1 - t (exact for 0,
-    // 1/2 and 1): g runs the edge the other way.
     forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t f = begin; f < end; ++f)
-            for (int k = 0; k < 3; ++k) {
-                const std::size_t c = 3 * f + std::size_t(k), cg = joined[c];
-                if (cg == kNone || cg < c) continue;
-                const std::size_t g = cg / 3;
-                const int kg = int(cg % 3);
-                glm::dvec3* atC = &out.correction[3 * c];
-                glm::dvec3* atG = &out.correction[3 * cg];
-                const glm::dvec3 df[3] = {atC[0], atC[1], atC[2]}, dg[3] = {atG[2], atG[1], atG[0]};
-                std::fill(atC, atC + 3, glm::dvec3(0.0));
-                std::fill(atG, atG + 3, glm::dvec3(0.0));
-                if (geometry.degenerate(f) || geometry.degenerate(g)) continue;
-                glm::dvec3 pf[3], pg[3];
-                for (int i = 0; i < 3; ++i) {
-                    pf[i] = position(3 * f + std::size_t(i));
-                    pg[i] = position(3 * g + std::size_t(i));
-                }
-                const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
-                if (heightF == 0.0 && heightG == 0.0) continue;
-                const glm::dvec3 uf = across(c, pf), ug = across(cg, pg);
-                glm::dvec3 v[3];
-                if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v)) std::copy(v, v + 3, atC);
-                // g's side, in g's direction.
-                const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
-                if (heightG > 0.0 && side(cg, dgReversed, dfReversed, ug + uf, heightG, v)) std::copy(v, v + 3, atG);
-            }
+        for (std::size_t c = 3 * begin; c < 3 * end; ++c) {
+            const std::size_t cg = joined[c], g = cg / 3;
+            if (cg != kNone && c < cg && (g < begin || g >= end)) finishEdge(c, cg);
+        }
     });
     return out;
 }
