@@ -523,17 +523,23 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
     // average of their two cross derivatives; V = (face height) x (the change face f needs).
-    // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
-    // false when not finite. The kink target: the sum of the two cross derivatives that the
-    // ends' fitted maps give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
-    auto side = [&](std::size_t c, const glm::dvec3 own[3], const glm::dvec3 other[3], const glm::dvec3& both,
-                    double height, glm::dvec3 v[3]) {
+    // The kink target: the sum of the two cross derivatives that the ends' fitted maps give for
+    // u_f + u_g (the faces fold, so the truth's sum is not zero), gated; per half-edge, its ends'.
+    struct Kink {
+        double weight;
+        glm::dvec3 atStart, atEnd;
+    };
+    auto kinkAlong = [&](std::size_t c, const glm::dvec3& both) {
         const std::size_t c1 = nextCorner(std::uint32_t(c));
-        const double kinkWeight = cubicGate(edgeResidual(c, c1), kCubicKinkGate);
-        const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(c1)] * both;
+        return Kink{cubicGate(edgeResidual(c, c1), kCubicKinkGate), jacobian[groupOf(c)] * both,
+                    jacobian[groupOf(c1)] * both};
+    };
+    // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
+    // false when not finite.
+    auto side = [&](const Kink& kink, const glm::dvec3 own[3], const glm::dvec3 other[3], double height, glm::dvec3 v[3]) {
         bool ok = true;
         for (int s = 0; s < 3; ++s) {
-            const glm::dvec3 target = kinkWeight * ((1.0 - kEdgeTs[s]) * atStart + kEdgeTs[s] * atEnd);
+            const glm::dvec3 target = kink.weight * ((1.0 - kEdgeTs[s]) * kink.atStart + kEdgeTs[s] * kink.atEnd);
             v[s] = height * (0.5 * (own[s] - other[s]) - own[s] + 0.5 * target);
             ok = ok && finite(v[s]);
         }
@@ -571,11 +577,18 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
         if (heightF == 0.0 && heightG == 0.0) return;
         const glm::dvec3 uf = across(c, pf), ug = across(cg, pg);
+        const Kink kinkF = kinkAlong(c, uf + ug);
         glm::dvec3 v[3];
-        if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v)) std::copy(v, v + 3, atC);
-        // g's side, in g's direction.
+        if (heightF > 0.0 && side(kinkF, df, dg, heightF, v)) std::copy(v, v + 3, atC);
+        if (!(heightG > 0.0)) return;
+        // g's side, in g's direction. Its ends are f's the other way round, and in the same
+        // groups (a joined edge's ends have one normal) unless two fans' normals differ only in
+        // the sign of a zero: then its kink is f's reversed, the same bits.
+        const bool sameGroups = groupOf(c) == groupOf(nextCorner(std::uint32_t(cg))) &&
+                                groupOf(nextCorner(std::uint32_t(c))) == groupOf(cg);
+        const Kink kinkG = sameGroups ? Kink{kinkF.weight, kinkF.atEnd, kinkF.atStart} : kinkAlong(cg, ug + uf);
         const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
-        if (heightG > 0.0 && side(cg, dgReversed, dfReversed, ug + uf, heightG, v)) std::copy(v, v + 3, atG);
+        if (side(kinkG, dgReversed, dfReversed, heightG, v)) std::copy(v, v + 3, atG);
     };
     // The correction's array holds, per joined half-edge, first its own face's derivative across
     // it at t = 0, 1/2, 1 along it (each face's cubic made once, not again for each neighbour),
