@@ -44,7 +44,8 @@ add_executable(bsnormal_internal_tests
     internal/kernels_test.cpp
     internal/buffer_test.cpp
     internal/parallel_test.cpp
-    internal/locality_test.cpp)
+    internal/locality_test.cpp
+    internal/cubic_controls_test.cpp)
 target_include_directories(bsnormal_internal_tests PRIVATE support ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bsnormal_internal_tests PRIVATE bsnormal_suite bsnormal_objects Catch2::Catch2)
 target_compile_definitions(bsnormal_internal_tests PRIVATE

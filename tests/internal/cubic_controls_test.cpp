@@ -1,0 +1,107 @@
+// Step 6b on its own (src/build/6b_cubic_controls.cpp), in double, before step 7 rounds it: its
+// blocks finish most joined edges in one pass and the edges across blocks after it, and write
+// every element of the correction once with no fill first; neither may show in any bit.
+
+#include "build/2_topology.hpp"
+#include "build/3_face_geometry.hpp"
+#include "build/4_fans.hpp"
+#include "build/5_vertex_normals.hpp"
+#include "build/6b_cubic_controls.hpp"
+#include "surfaces.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+using namespace bsnormal;
+using namespace bsnormal::detail;
+
+namespace {
+
+struct Step6b {
+    Buffer<std::uint32_t> joined;
+    CubicControls controls;
+};
+
+// Steps 2 to 6b on `threads` threads.
+Step6b run(const Mesh& mesh, double creaseDegrees, unsigned threads) {
+    const EdgeTopology topology = buildEdgeTopology(mesh.triangles, mesh.positions.size(), threads);
+    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles, threads);
+    assignDegenerateNormals(geometry, mesh.triangles, topology, threads);
+    const double crease = creaseDegrees * std::numbers::pi / 180.0;
+    Fans fans = findFans(mesh.triangles, topology, geometry, crease, threads);
+    computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, VertexWeighting::Angle, {}, &topology, crease,
+                         threads, false);
+    Step6b out;
+    out.joined = findJoinedHalfEdges(mesh.triangles, fans, geometry, topology, threads);
+    out.controls = computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, out.joined, threads);
+    return out;
+}
+
+template <class T>
+bool sameBits(const Buffer<T>& a, const Buffer<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("Cubic controls: threads 2, 3 and 8 give the 1-thread controls and corrections bit for bit, edges across blocks included",
+          "[parallel]") {
+    const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;  // 32768 faces: 8 blocks
+    // Shuffled, almost every edge joins faces of two blocks; a crease of 4 degrees leaves edges unjoined.
+    const Mesh shuffled = test::shuffled(torus, 3);
+    struct Case {
+        const char* name;
+        const Mesh* mesh;
+        double crease;
+    };
+    for (const Case& c : {Case{"torus", &torus, 180.0}, Case{"shuffled torus", &shuffled, 180.0},
+                          Case{"shuffled torus, crease 4", &shuffled, 4.0}}) {
+        const Step6b reference = run(*c.mesh, c.crease, 1);
+        for (const unsigned threads : {2u, 3u, 8u}) {
+            INFO(c.name << ", threads " << threads);
+            const Step6b other = run(*c.mesh, c.crease, threads);
+            CHECK(sameBits(other.controls.edgePairs, reference.controls.edgePairs));
+            CHECK(sameBits(other.controls.pairOf, reference.controls.pairOf));
+            CHECK(sameBits(other.controls.reversed, reference.controls.reversed));
+            CHECK(sameBits(other.controls.correction, reference.controls.correction));
+            CHECK(sameBits(other.controls.centre, reference.controls.centre));
+        }
+    }
+}
+
+TEST_CASE("Cubic controls: the correction is +0 on every unjoined half-edge and not zero on the joined ones of a smooth mesh",
+          "[cubic]") {
+    const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;
+    for (const unsigned threads : {1u, 2u}) {
+        // A crease of 4 degrees: joined and unjoined edges side by side.
+        const Step6b step = run(test::shuffled(torus, 5), 4.0, threads);
+        const Buffer<glm::dvec3>& correction = step.controls.correction;
+        REQUIRE(correction.size() == 3 * step.joined.size());
+        std::size_t joined = 0, unjoined = 0, unjoinedNonZero = 0, joinedZero = 0;
+        for (std::size_t c = 0; c < step.joined.size(); ++c) {
+            bool zero = true, positiveZero = true;
+            for (int s = 0; s < 3; ++s)
+                for (int i = 0; i < 3; ++i) {
+                    const double x = correction[3 * c + std::size_t(s)][i];
+                    zero = zero && x == 0.0;
+                    positiveZero = positiveZero && x == 0.0 && !std::signbit(x);
+                }
+            if (step.joined[c] == kNone) {
+                ++unjoined;
+                unjoinedNonZero += positiveZero ? 0 : 1;
+            } else {
+                ++joined;
+                joinedZero += zero ? 1 : 0;
+            }
+        }
+        INFO("threads " << threads << ": " << joined << " joined, " << unjoined << " unjoined half-edges");
+        CHECK(joined > 0);
+        CHECK(unjoined > 0);
+        CHECK(unjoinedNonZero == 0);
+        CHECK(joinedZero == 0);
+    }
+}
