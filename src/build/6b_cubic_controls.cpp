@@ -299,13 +299,18 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     Buffer<glm::dvec3> pnStep;
     pnStep.reserve(3 * cornerCount);
     pnStep.resize(2 * cornerCount);
-    forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c) {
-            const glm::dvec3 n = normal(c);
-            for (int side = 0; side < 2; ++side) {
-                const std::size_t j = neighbour(c, side);
-                pnStep[2 * c + std::size_t(side)] = 2.0 * (pnMidEdgeNormal(position(c), n, position(j), normal(j)) - n);
+    forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t f = begin; f < end; ++f) {
+            glm::dvec3 p[3], n[3];  // read once for the face's six steps
+            for (int k = 0; k < 3; ++k) {
+                p[k] = position(3 * f + k);
+                n[k] = normal(3 * f + k);
             }
+            for (int k = 0; k < 3; ++k)
+                for (int side = 0; side < 2; ++side) {
+                    const int j = side == 0 ? (k + 1) % 3 : (k + 2) % 3;  // neighbour(3 f + k, side)
+                    pnStep[2 * (3 * f + std::size_t(k)) + std::size_t(side)] = 2.0 * (pnMidEdgeNormal(p[k], n[k], p[j], n[j]) - n[k]);
+                }
         }
     });
 
