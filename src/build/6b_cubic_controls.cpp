@@ -22,6 +22,16 @@ double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
 }
 
+// Whether angleDegrees(a, b) is certainly below kCubicSpreadDegrees[0], without its atan2: the
+// tangent's square below 0.0717, under tan^2(15 degrees) = 7 - 4 sqrt(3) = 0.07180 by a margin far
+// above the roundings of the cross product, atan2 and the conversion to degrees.
+static_assert(kCubicSpreadDegrees[0] == 15.0);
+bool certainlyBelowSpread(const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 cross = glm::cross(a, b);
+    const double cosine = glm::dot(a, b);
+    return cosine > 0.0 && glm::dot(cross, cross) < 0.0717 * (cosine * cosine);
+}
+
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // v, scaled down to length `limit` if longer; zero if not finite.
@@ -45,26 +55,58 @@ constexpr Exponents kExponents[10] = {{{3, 0, 0}}, {{0, 3, 0}}, {{0, 0, 3}}, {{2
 // The degree-2 Bernstein polynomial of exponents b at weights w: 2! / (b_0! b_1! b_2!) times the
 // powers, multiplied in that order; with the factors of 1 left out, which is exact: w_k w_k for
 // an exponent 2, (2 w_i) w_j (i < j) for two exponents 1.
-double bernstein2(const int b[3], const double w[3]) {
+constexpr double bernstein2(const int b[3], const double w[3]) {
     for (int k = 0; k < 3; ++k)
         if (b[k] == 2) return w[k] * w[k];
     const int i = b[0] ? 0 : 1, j = b[2] ? 2 : 1;
     return 2.0 * w[i] * w[j];
 }
 
-// The derivative of the cubic in weight a (of the 3-variable polynomial): 3 times the sum over the
-// controls with a positive exponent of a of B^2_{e - 1_a}(w) c. A term with a positive power of
-// a zero weight is an exact zero and is skipped (the correction samples edges, where one or two
-// weights are zero): the sum is bit for bit the full one's, for finite controls.
-glm::dvec3 partial(const Cubic& f, const double w[3], int a) {
-    glm::dvec3 d(0.0);
+// The derivative of the cubic in weight a (of the 3-variable polynomial) is 3 times the sum over
+// the controls with a positive exponent of a of B^2_{e - 1_a}(w) c. A term with a positive power
+// of a zero weight is an exact zero and is left out (the correction samples edges, where one or
+// two weights are zero): the sum is bit for bit the full one's, for finite controls. The terms
+// left, in the controls' order, each with its factor 3 B^2_{e - 1_a}(w): at most 3 on an edge.
+struct PartialTerms {
+    int count = 0;
+    int control[3] = {};
+    double factor[3] = {};
+};
+constexpr PartialTerms partialTerms(const double w[3], int a) {
+    PartialTerms out;
     for (int i = 0; i < 10; ++i) {
         if (kExponents[i].e[a] == 0) continue;
         int b[3] = {kExponents[i].e[0], kExponents[i].e[1], kExponents[i].e[2]};
         --b[a];
         if ((b[0] > 0 && w[0] == 0.0) || (b[1] > 0 && w[1] == 0.0) || (b[2] > 0 && w[2] == 0.0)) continue;
-        d += 3.0 * bernstein2(b, w) * f.c[std::size_t(i)];
+        out.control[out.count] = i;
+        out.factor[out.count] = 3.0 * bernstein2(b, w);
+        ++out.count;
     }
+    return out;
+}
+
+// The points of an edge the correction samples, t = 0, 1/2, 1 from corner k to corner k + 1:
+// exact weights, so the terms of the three partials there are known when compiling
+// (kEdgeTerms[k][s][a]), and their factors are the bits a product at run time would give.
+constexpr double kEdgeTs[3] = {0.0, 0.5, 1.0};
+using EdgeTerms = std::array<std::array<std::array<PartialTerms, 3>, 3>, 3>;
+constexpr EdgeTerms kEdgeTerms = [] {
+    EdgeTerms table{};
+    for (int k = 0; k < 3; ++k)
+        for (int s = 0; s < 3; ++s) {
+            double w[3] = {0.0, 0.0, 0.0};
+            w[k] = 1.0 - kEdgeTs[s];
+            w[(k + 1) % 3] = kEdgeTs[s];
+            for (int a = 0; a < 3; ++a) table[std::size_t(k)][std::size_t(s)][std::size_t(a)] = partialTerms(w, a);
+        }
+    return table;
+}();
+
+// The partial of the cubic with the terms `terms`.
+glm::dvec3 partial(const Cubic& f, const PartialTerms& terms) {
+    glm::dvec3 d(0.0);
+    for (int t = 0; t < terms.count; ++t) d += terms.factor[t] * f.c[std::size_t(terms.control[t])];
     return d;
 }
 
@@ -79,10 +121,12 @@ WeightGradients weightGradients(const glm::dvec3 p[3], const glm::dvec3& n) {
     return out;
 }
 
-// The derivative of the cubic along the in-plane direction u of a face with weight gradients g.
-glm::dvec3 directional(const Cubic& f, const WeightGradients& gradients, const double w[3], const glm::dvec3& u) {
+// The derivative of the cubic along an in-plane direction at point s of edge k, from the
+// weights' rates along it (their gradients' dot products with it).
+glm::dvec3 directional(const Cubic& f, const double rate[3], int k, int s) {
+    const auto& terms = kEdgeTerms[std::size_t(k)][std::size_t(s)];
     glm::dvec3 d(0.0);
-    for (int a = 0; a < 3; ++a) d += glm::dot(gradients.g[a], u) * partial(f, w, a);
+    for (int a = 0; a < 3; ++a) d += rate[a] * partial(f, terms[std::size_t(a)]);
     return d;
 }
 
@@ -246,18 +290,27 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // PN's derivative along each half-edge at its start, d = 2 (m - n), m the mid-edge normal:
     // side 0 toward the corner's next, side 1 toward its previous (the fit, the residual and the
-    // edge controls all read it; computed once, in parallel).
+    // edge controls all read it; computed once, in parallel). Its array becomes the correction's
+    // (9 vectors a face, the steps in the first 6): most of the correction's pages are then ones
+    // the steps already touched, and a fresh page's first touch costs more than its filling.
     auto neighbour = [](std::size_t c, int side) {
         return side == 0 ? nextCorner(std::uint32_t(c)) : prevCorner(std::uint32_t(c));
     };
-    Buffer<glm::dvec3> pnStep(2 * cornerCount);
-    forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c) {
-            const glm::dvec3 n = normal(c);
-            for (int side = 0; side < 2; ++side) {
-                const std::size_t j = neighbour(c, side);
-                pnStep[2 * c + std::size_t(side)] = 2.0 * (pnMidEdgeNormal(position(c), n, position(j), normal(j)) - n);
+    Buffer<glm::dvec3> pnStep;
+    pnStep.reserve(3 * cornerCount);
+    pnStep.resize(2 * cornerCount);
+    forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t f = begin; f < end; ++f) {
+            glm::dvec3 p[3], n[3];  // read once for the face's six steps
+            for (int k = 0; k < 3; ++k) {
+                p[k] = position(3 * f + k);
+                n[k] = normal(3 * f + k);
             }
+            for (int k = 0; k < 3; ++k)
+                for (int side = 0; side < 2; ++side) {
+                    const int j = side == 0 ? (k + 1) % 3 : (k + 2) % 3;  // neighbour(3 f + k, side)
+                    pnStep[2 * (3 * f + std::size_t(k)) + std::size_t(side)] = 2.0 * (pnMidEdgeNormal(p[k], n[k], p[j], n[j]) - n[k]);
+                }
         }
     });
 
@@ -290,10 +343,15 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         ee = glm::dot(e, e);
         return ee > 0.0 && std::isfinite(0.5 / ee);  // else coincident ends: no direction
     };
+    // The normal equations' matrix A is symmetric bit for bit (entries (i, j) and (j, i) add the
+    // same products), so only its upper triangle is summed: a third fewer operations and a
+    // smaller array per group on one thread.
     struct Sums {
-        glm::dmat3 A{0.0};
+        double a00 = 0.0, a01 = 0.0, a02 = 0.0, a11 = 0.0, a12 = 0.0, a22 = 0.0;
         glm::dvec3 B{0.0};
         double total = 0.0;
+
+        glm::dmat3 A() const { return {a00, a01, a02, a01, a11, a12, a02, a12, a22}; }
     };
     auto addToFit = [&](std::size_t c, std::uint32_t g, Sums& sums) {
         if (geometry.degenerate(c / 3)) return;  // a face with no plane: its edges say nothing of the surface
@@ -307,13 +365,20 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             const double x1 = glm::dot(e, t1[g]), x2 = glm::dot(e, t2[g]);
             const double y1 = glm::dot(d, t1[g]), y2 = glm::dot(d, t2[g]);
             const glm::dvec3 r1(x1, x2, 0.0), r2(0.0, x1, x2);
-            sums.A += weight * (glm::outerProduct(r1, r1) + glm::outerProduct(r2, r2));
+            // A += weight (r1 r1^T + r2 r2^T), entry by entry as glm's matrices would.
+            auto add = [&](double& a, int i, int j) { a += weight * (r1[j] * r1[i] + r2[j] * r2[i]); };
+            add(sums.a00, 0, 0);
+            add(sums.a01, 0, 1);
+            add(sums.a02, 0, 2);
+            add(sums.a11, 1, 1);
+            add(sums.a12, 1, 2);
+            add(sums.a22, 2, 2);
             sums.B += weight * (y1 * r1 + y2 * r2);
         }
     };
     auto solve = [&](std::uint32_t g, const Sums& sums) {
         if (!(sums.total > 1e-9)) return glm::dmat3(0.0);  // no edge: S = 0, the edge controls follow PN alone
-        const glm::dvec3 abc = glm::inverse(sums.A + 1e-9 * glm::dmat3(1.0)) * sums.B;
+        const glm::dvec3 abc = glm::inverse(sums.A() + 1e-9 * glm::dmat3(1.0)) * sums.B;
         if (!finite(abc)) return glm::dmat3(0.0);
         return abc.x * glm::outerProduct(t1[g], t1[g]) +
                abc.y * (glm::outerProduct(t1[g], t2[g]) + glm::outerProduct(t2[g], t1[g])) +
@@ -421,15 +486,18 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         }
     });
     keepJoinedEdgesAbove(out, geometry, threads, cornerCount, computes, joined, normal);
-    Buffer<glm::dvec3>().swap(pnStep);  // the edge controls were its last reader: freed before the correction's array
+    out.correction = std::move(pnStep);  // the edge controls were the steps' last reader
 
     // The centre rule's fade: the largest angle between the face's corner normals.
     out.centre.resize(faceCount);
     forEachChunk(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
+            const glm::dvec3 n[3] = {normal(3 * f), normal(3 * f + 1), normal(3 * f + 2)};
+            // An angle below the fade's start is left out: it changes neither a largest angle at
+            // or above the start nor the fade (0) where all are below. Most faces skip the atan2s.
             double spread = 0.0;
             for (int k = 0; k < 3; ++k)
-                spread = std::max(spread, angleDegrees(normal(3 * f + k), normal(3 * f + (k + 1) % 3)));
+                if (!certainlyBelowSpread(n[k], n[(k + 1) % 3])) spread = std::max(spread, angleDegrees(n[k], n[(k + 1) % 3]));
             out.centre[f] =
                 std::clamp((spread - kCubicSpreadDegrees[0]) / (kCubicSpreadDegrees[1] - kCubicSpreadDegrees[0]), 0.0, 1.0);
         }
@@ -460,18 +528,23 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
 
     // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
     // average of their two cross derivatives; V = (face height) x (the change face f needs).
-    // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
-    // false when not finite. The kink target: the sum of the two cross derivatives that the
-    // ends' fitted maps give for u_f + u_g (the faces fold, so the truth's sum is not zero), gated.
-    constexpr double ts[3] = {0.0, 0.5, 1.0};
-    auto side = [&](std::size_t c, const glm::dvec3 own[3], const glm::dvec3 other[3], const glm::dvec3& both,
-                    double height, glm::dvec3 v[3]) {
+    // The kink target: the sum of the two cross derivatives that the ends' fitted maps give for
+    // u_f + u_g (the faces fold, so the truth's sum is not zero), gated; per half-edge, its ends'.
+    struct Kink {
+        double weight;
+        glm::dvec3 atStart, atEnd;
+    };
+    auto kinkAlong = [&](std::size_t c, const glm::dvec3& both) {
         const std::size_t c1 = nextCorner(std::uint32_t(c));
-        const double kinkWeight = cubicGate(edgeResidual(c, c1), kCubicKinkGate);
-        const glm::dvec3 atStart = jacobian[groupOf(c)] * both, atEnd = jacobian[groupOf(c1)] * both;
+        return Kink{cubicGate(edgeResidual(c, c1), kCubicKinkGate), jacobian[groupOf(c)] * both,
+                    jacobian[groupOf(c1)] * both};
+    };
+    // One side's V at t = 0, 1/2, 1 from the two faces' cross derivatives there, its own first;
+    // false when not finite.
+    auto side = [&](const Kink& kink, const glm::dvec3 own[3], const glm::dvec3 other[3], double height, glm::dvec3 v[3]) {
         bool ok = true;
         for (int s = 0; s < 3; ++s) {
-            const glm::dvec3 target = kinkWeight * ((1.0 - ts[s]) * atStart + ts[s] * atEnd);
+            const glm::dvec3 target = kink.weight * ((1.0 - kEdgeTs[s]) * kink.atStart + kEdgeTs[s] * kink.atEnd);
             v[s] = height * (0.5 * (own[s] - other[s]) - own[s] + 0.5 * target);
             ok = ok && finite(v[s]);
         }
@@ -483,50 +556,86 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const double height = glm::length(glm::cross(chord, p[(k + 2) % 3] - p[k])) / glm::length(chord);
         return height > 0.0 && std::isfinite(height) ? height : 0.0;
     };
-    parallelFill(threads, out.correction, 3 * cornerCount, glm::dvec3(0.0));
-    // Each edge once, from its lower half-edge, for both faces: g's derivatives at t are f's at
-    // 1 - t (g runs the edge the other way), the same evaluations, so the same bits as if each
-    // face computed its own side.
+    // The direction u across half-edge c, in its face's plane (p: that face's corners).
+    auto across = [&](std::size_t c, const glm::dvec3 p[3]) {
+        const int k = int(c % 3);
+        return glm::normalize(glm::cross(geometry.normal[c / 3], p[(k + 1) % 3] - p[k]));
+    };
+    // Joined edge c (its lower half-edge), cg: its two half-edges' derivatives, where the pass
+    // below left them, turned into their V (zero where a side has none). g's derivatives at t
+    // along f's direction of the edge are its own at 1 - t (exact for 0, 1/2 and 1): g runs the
+    // edge the other way.
+    auto finishEdge = [&](std::size_t c, std::size_t cg) {
+        const std::size_t f = c / 3, g = cg / 3;
+        const int k = int(c % 3), kg = int(cg % 3);
+        glm::dvec3* atC = &out.correction[3 * c];
+        glm::dvec3* atG = &out.correction[3 * cg];
+        const glm::dvec3 df[3] = {atC[0], atC[1], atC[2]}, dg[3] = {atG[2], atG[1], atG[0]};
+        std::fill(atC, atC + 3, glm::dvec3(0.0));
+        std::fill(atG, atG + 3, glm::dvec3(0.0));
+        if (geometry.degenerate(f) || geometry.degenerate(g)) return;
+        glm::dvec3 pf[3], pg[3];
+        for (int i = 0; i < 3; ++i) {
+            pf[i] = position(3 * f + std::size_t(i));
+            pg[i] = position(3 * g + std::size_t(i));
+        }
+        const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
+        if (heightF == 0.0 && heightG == 0.0) return;
+        const glm::dvec3 uf = across(c, pf), ug = across(cg, pg);
+        const Kink kinkF = kinkAlong(c, uf + ug);
+        glm::dvec3 v[3];
+        if (heightF > 0.0 && side(kinkF, df, dg, heightF, v)) std::copy(v, v + 3, atC);
+        if (!(heightG > 0.0)) return;
+        // g's side, in g's direction. Its ends are f's the other way round, and in the same
+        // groups (a joined edge's ends have one normal) unless two fans' normals differ only in
+        // the sign of a zero: then its kink is f's reversed, the same bits.
+        const bool sameGroups = groupOf(c) == groupOf(nextCorner(std::uint32_t(cg))) &&
+                                groupOf(nextCorner(std::uint32_t(c))) == groupOf(cg);
+        const Kink kinkG = sameGroups ? Kink{kinkF.weight, kinkF.atEnd, kinkF.atStart} : kinkAlong(cg, ug + uf);
+        const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
+        if (side(kinkG, dgReversed, dfReversed, heightG, v)) std::copy(v, v + 3, atG);
+    };
+    // The correction's array holds, per joined half-edge, first its own face's derivative across
+    // it at t = 0, 1/2, 1 along it (each face's cubic made once, not again for each neighbour),
+    // then its V; every element is written (no fill). One pass over the faces, block by block:
+    // an edge whose two faces are in one block is finished by the later of them (the other's
+    // derivatives still in cache), the others after all blocks. Which edges wait depends on the
+    // blocks, but each is computed the same way: the same bits for any thread count.
+    out.correction.resize(3 * cornerCount);  // within the steps' capacity
     forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
-            if (geometry.degenerate(f)) continue;
-            glm::dvec3 pf[3];
-            for (int k = 0; k < 3; ++k) pf[k] = position(3 * f + k);
-            const Cubic F = cubicOf(f);
-            const WeightGradients gradientsF = weightGradients(pf, geometry.normal[f]);
-            for (int k = 0; k < 3; ++k) {
-                const std::size_t c = 3 * f + std::size_t(k), cg = joined[c];
-                if (cg == kNone || cg < c) continue;
-                const std::size_t g = cg / 3;
-                const int kg = int(cg % 3);
-                if (geometry.degenerate(g)) continue;
-                glm::dvec3 pg[3];
-                for (int i = 0; i < 3; ++i) pg[i] = position(3 * g + std::size_t(i));
-                const double heightF = heightOver(pf, k), heightG = heightOver(pg, kg);
-                if (heightF == 0.0 && heightG == 0.0) continue;
-                const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
-                const glm::dvec3 uf = glm::normalize(glm::cross(geometry.normal[f], pf[k1] - pf[k]));
-                const glm::dvec3 ug = glm::normalize(glm::cross(geometry.normal[g], pg[kg1] - pg[kg]));
-                const Cubic G = cubicOf(g);
-                const WeightGradients gradientsG = weightGradients(pg, geometry.normal[g]);
-                glm::dvec3 df[3], dg[3];  // at t = ts[s] along f's direction of the edge
-                for (int s = 0; s < 3; ++s) {
-                    double wf[3] = {0, 0, 0}, wg[3] = {0, 0, 0};
-                    wf[k] = 1.0 - ts[s];
-                    wf[k1] = ts[s];
-                    wg[kg] = ts[s];
-                    wg[kg1] = 1.0 - ts[s];
-                    df[s] = directional(F, gradientsF, wf, uf);
-                    dg[s] = directional(G, gradientsG, wg, ug);
+            glm::dvec3* derivatives = &out.correction[9 * f];
+            const bool any = joined[3 * f] != kNone || joined[3 * f + 1] != kNone || joined[3 * f + 2] != kNone;
+            if (!any || geometry.degenerate(f)) {  // (findJoinedHalfEdges joins no degenerate face)
+                std::fill(derivatives, derivatives + 9, glm::dvec3(0.0));
+            } else {
+                glm::dvec3 p[3];
+                for (int k = 0; k < 3; ++k) p[k] = position(3 * f + k);
+                const Cubic F = cubicOf(f);
+                const WeightGradients gradients = weightGradients(p, geometry.normal[f]);
+                for (int k = 0; k < 3; ++k) {
+                    const std::size_t c = 3 * f + std::size_t(k);
+                    glm::dvec3* atC = derivatives + 3 * k;
+                    if (joined[c] == kNone) {
+                        std::fill(atC, atC + 3, glm::dvec3(0.0));
+                        continue;
+                    }
+                    const glm::dvec3 u = across(c, p);
+                    double rate[3];
+                    for (int a = 0; a < 3; ++a) rate[a] = glm::dot(gradients.g[a], u);
+                    for (int s = 0; s < 3; ++s) atC[s] = directional(F, rate, k, s);
                 }
-                glm::dvec3 v[3];
-                if (heightF > 0.0 && side(c, df, dg, uf + ug, heightF, v))
-                    for (int s = 0; s < 3; ++s) out.correction[3 * c + std::size_t(s)] = v[s];
-                // g's side, in g's direction: t there is 1 - t here (exact for 0, 1/2 and 1).
-                const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
-                if (heightG > 0.0 && side(cg, dgReversed, dfReversed, ug + uf, heightG, v))
-                    for (int s = 0; s < 3; ++s) out.correction[3 * cg + std::size_t(s)] = v[s];
             }
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t c = 3 * f + std::size_t(k), cg = joined[c], g = cg / 3;
+                if (cg != kNone && g >= begin && (g < f || (g == f && c < cg))) finishEdge(std::min(c, cg), std::max(c, cg));
+            }
+        }
+    });
+    forEachBlock(threads, faceCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = 3 * begin; c < 3 * end; ++c) {
+            const std::size_t cg = joined[c], g = cg / 3;
+            if (cg != kNone && c < cg && (g < begin || g >= end)) finishEdge(c, cg);
         }
     });
     return out;
