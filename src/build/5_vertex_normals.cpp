@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 namespace bsnormal::detail {
 namespace {
@@ -190,6 +191,64 @@ private:
     Buffer<double> weightSum_, lowest_;
 };
 
+// Each fan's weighted sum of its corners' face normals, in increasing corner order, from one
+// pass over the corners cut into chunks: a chunk sums the fans that no earlier chunk has a
+// corner of (its own: their first corners are in it) and defers its corners of the others, added
+// after, chunk by chunk in corner order, so that every fan's additions come in the order of one
+// loop over the corners (the same sums, bit for bit, for any thread count). Fans are numbered by
+// first corner, so on a coherent mesh a chunk defers only the few fans across its start. Sets
+// fans.normal (unit, or a cancelled fan's to be set) and cancelled.
+void sumByCorners(Fans& fans, const FaceGeometry& geometry, const CornerWeights& weights,
+                  Buffer<std::uint8_t>& cancelled, unsigned threads) {
+    const std::size_t cornerCount = fans.fanOfCorner.size(), fanCount = fans.count();
+    Buffer<double> weightSum;
+    parallelFill(threads, weightSum, fanCount, 0.0);
+    parallelFill(threads, fans.normal, fanCount, glm::dvec3(0.0));
+    const std::size_t chunks = chunkCount(threads, cornerCount);
+    // The largest fan number in each chunk, then before it: a chunk's own fans are those above.
+    Buffer<std::uint32_t> largest(chunks, 0);
+    if (chunks > 1)
+        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+            std::uint32_t most = 0;
+            for (std::size_t c = begin; c < end; ++c) most = std::max(most, fans.fanOfCorner[c]);
+            largest[chunk] = most;
+        });
+    struct Deferred {
+        std::uint32_t corner;
+        double weight;
+    };
+    std::vector<Buffer<Deferred>> deferred(chunks);
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        // Fans numbered below `own` may have a corner in an earlier chunk (chunk 0 owns all).
+        std::uint32_t own = 0;
+        for (std::size_t k = 0; k < chunk; ++k) own = std::max(own, largest[k] + 1);
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            if (geometry.degenerate(c / 3)) continue;
+            const std::uint32_t fan = fans.fanOfCorner[c];
+            const double w = weights(c);
+            if (fan < own) {
+                deferred[chunk].push_back({c, w});
+                continue;
+            }
+            fans.normal[fan] += w * geometry.normal[c / 3];
+            weightSum[fan] += w;
+        }
+    });
+    for (std::size_t chunk = 1; chunk < chunks; ++chunk)
+        for (const Deferred& d : deferred[chunk]) {
+            const std::uint32_t fan = fans.fanOfCorner[d.corner];
+            fans.normal[fan] += d.weight * geometry.normal[d.corner / 3];
+            weightSum[fan] += d.weight;
+        }
+    forEachChunk(threads, fanCount, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t fan = begin; fan < end; ++fan) {
+            glm::dvec3& sum = fans.normal[fan];
+            cancelled[fan] = cancels(sum, weightSum[fan]);
+            if (!cancelled[fan]) sum = sum / glm::length(sum);  // a cancelled fan's is set below
+        }
+    });
+}
+
 }  // namespace
 
 void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
@@ -225,24 +284,12 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     // sums, bit for bit, for any thread count.
     const CornerWeights weights{positions, triangles, geometry, weighting};
     fans.normal.resize(fans.count());
-    Buffer<std::uint8_t> cancelled(fans.count(), 0);
-    if (!fans.hasCornerGroups() && !keepCornerGroups && chunkCount(threads, fans.count()) == 1) {
-        // On one thread, with no groups wanted after, that loop itself: the same additions in the
-        // same order for each fan, without the pass and the memory of grouping the corners.
-        Buffer<double> weightSum(fans.count(), 0.0);
-        std::fill(fans.normal.begin(), fans.normal.end(), glm::dvec3(0.0));
-        for (std::uint32_t c = 0; c < fans.fanOfCorner.size(); ++c) {
-            if (geometry.degenerate(c / 3)) continue;
-            const std::uint32_t fan = fans.fanOfCorner[c];
-            const double w = weights(c);
-            fans.normal[fan] += w * geometry.normal[c / 3];
-            weightSum[fan] += w;
-        }
-        for (std::size_t fan = 0; fan < fans.count(); ++fan) {
-            glm::dvec3& sum = fans.normal[fan];
-            cancelled[fan] = cancels(sum, weightSum[fan]);
-            if (!cancelled[fan]) sum = sum / glm::length(sum);  // a cancelled fan's is set below
-        }
+    Buffer<std::uint8_t> cancelled(fans.count());
+    if (!keepCornerGroups) {
+        // Without groups wanted after, the loop over the corners itself, chunk by chunk: the same
+        // additions in the same order for each fan, without the pass and the memory of grouping
+        // the corners (a refit's groups are not read either: the corners' order is the cache's).
+        sumByCorners(fans, geometry, weights, cancelled, threads);
     } else {
         // Kept in the fans: step 6 reads the same groups wherever no fan is split below.
         if (!fans.hasCornerGroups()) fans.byFan = groupCornersByFan(fans, threads);
