@@ -4,10 +4,12 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numeric>
 #include <utility>
+#include <vector>
 
 namespace bsnormal::detail {
 namespace {
@@ -150,26 +152,64 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
             if (fans.fanOfCorner[c] == fan) fans.vertexOfFan[fan++] = vertexAt(triangles, c);
         return fans;
     }
+    // Two passes: each chunk finds its corners' roots and counts its roots; then numbers its
+    // roots from the count of those before it and renames its corners whose root is in it (met
+    // before them: a root is its set's smallest corner), deferring the others (roots in earlier
+    // chunks, numbered by another thread: few, on a coherent mesh), renamed after.
     fans.fanOfCorner.resize(cornerCount);
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = sets.root(c);
+    const std::size_t chunks = chunkCount(threads, cornerCount);
+    Buffer<std::uint32_t> fansBefore(chunks + 1, 0);
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        std::uint32_t roots = 0;
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            const std::uint32_t root = sets.root(c);
+            fans.fanOfCorner[c] = root;
+            roots += root == c ? 1u : 0u;
+        }
+        fansBefore[chunk + 1] = roots;
     });
-    const Buffer<std::uint32_t> fansBefore =
-        keptBeforeChunks(threads, cornerCount, [&](std::size_t c) { return fans.fanOfCorner[c] == c; });
+    for (std::size_t i = 1; i <= chunks; ++i) fansBefore[i] += fansBefore[i - 1];
     fans.vertexOfFan.resize(fansBefore.back());
     Buffer<std::uint32_t>& fanOfRoot = sets.parents();  // the links are no longer needed
+    std::vector<Buffer<std::uint32_t>> deferred(chunks);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t fan = fansBefore[chunk];
-        for (auto c = std::uint32_t(begin); c < end; ++c)
-            if (fans.fanOfCorner[c] == c) {
+        for (auto c = std::uint32_t(begin); c < end; ++c) {
+            const std::uint32_t root = fans.fanOfCorner[c];
+            if (root == c) {
                 fanOfRoot[c] = fan;
-                fans.vertexOfFan[fan++] = vertexAt(triangles, c);
+                fans.vertexOfFan[fan] = vertexAt(triangles, c);
+                fans.fanOfCorner[c] = fan++;
+            } else if (root >= begin) {
+                fans.fanOfCorner[c] = fanOfRoot[root];
+            } else {
+                deferred[chunk].push_back(c);
             }
+        }
     });
-    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (auto c = std::uint32_t(begin); c < end; ++c) fans.fanOfCorner[c] = fanOfRoot[fans.fanOfCorner[c]];
-    });
+    for (const Buffer<std::uint32_t>& corners : deferred)
+        forEachChunk(threads, corners.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t i = begin; i < end; ++i) fans.fanOfCorner[corners[i]] = fanOfRoot[fans.fanOfCorner[corners[i]]];
+        });
     return fans;
+}
+
+// A copy of `fans`, its arrays copied chunk by chunk (each page first touched by the thread
+// that fills it; the corner groups are shared).
+Fans copyOf(const Fans& fans, unsigned threads) {
+    Fans copy;
+    const auto copyArray = [threads](const auto& from, auto& to) {
+        to.resize(from.size());
+        forEachChunk(threads, from.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+            std::copy(from.begin() + std::ptrdiff_t(begin), from.begin() + std::ptrdiff_t(end),
+                      to.begin() + std::ptrdiff_t(begin));
+        });
+    };
+    copyArray(fans.fanOfCorner, copy.fanOfCorner);
+    copyArray(fans.vertexOfFan, copy.vertexOfFan);
+    copyArray(fans.normal, copy.normal);
+    copy.byFan = fans.byFan;
+    return copy;
 }
 
 }  // namespace
@@ -194,18 +234,19 @@ Fans findJoinableFans(std::span<const glm::uvec3> triangles, const EdgeTopology&
 
 Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topology, const FaceGeometry& geometry,
               double creaseAngleRadians, unsigned threads, const Fans* joinableFans) {
-    // Which edges are smooth (the dihedral angles), in parallel; with the joinable fans at hand,
-    // whether every joinable edge is smooth, when the fans are those.
+    // With the joinable fans at hand, whether every joinable edge is smooth (the dihedral
+    // angles, in parallel), when the fans are those: no edge's flag is stored for that.
+    if (joinableFans && findFirst(threads, topology.edgeCount(), [&](std::size_t e) {
+            return isJoinableEdge(topology, std::uint32_t(e), triangles) &&
+                   !isSmoothEdge(topology, std::uint32_t(e), triangles, geometry, creaseAngleRadians);
+        }) == topology.edgeCount())
+        return copyOf(*joinableFans, threads);
+    // Which edges are smooth, in parallel.
     Buffer<std::uint8_t> smooth(topology.edgeCount());
     forEachChunk(threads, smooth.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (auto e = std::uint32_t(begin); e < end; ++e)
             smooth[e] = isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians);
     });
-    if (joinableFans &&
-        findFirst(threads, smooth.size(), [&](std::size_t e) {
-            return !smooth[e] && isJoinableEdge(topology, std::uint32_t(e), triangles);
-        }) == smooth.size())
-        return *joinableFans;
     Fans fans = fansAcross(triangles, topology, smooth, threads);
     return fans;
 }
