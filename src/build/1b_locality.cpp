@@ -157,10 +157,9 @@ void moveToCallerFaces(Buffer<Record>& records, std::span<const std::uint32_t> c
 }  // namespace
 
 void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads) {
-    // Phong's records index its vertex normals, numbered by fan in the renumbered mesh: they stay
-    // so (the normals are per fan, whatever the numbering), only the records move.
+    // Phong's records are written at the caller's faces (buildPhongRecords); they index its
+    // vertex normals, numbered by fan in the renumbered mesh (per fan, whatever the numbering).
     if (storage.method == Method::Cubic) moveToCallerFaces(storage.cubic, callerFace, threads);
-    if (storage.method == Method::Phong) moveToCallerFaces(storage.phong, callerFace, threads);
     // The clamped faces' list stays sorted by face, now the caller's.
     const std::size_t clamped = storage.clampedFaces.size();
     if (clamped == 0) return;

@@ -49,8 +49,8 @@ struct LocalityOrder {
 /// function of the mesh alone, not of `threads`).
 LocalityOrder localityOrder(const MeshView& mesh, unsigned threads = 1);
 
-/// A Cubic or Phong field built on the renumbered mesh, its records (and its clamped faces' list)
-/// moved to the caller's face numbers.
+/// A Cubic or Phong field built on the renumbered mesh, its clamped faces' list (and Cubic's
+/// records; Phong's are built at the caller's faces) moved to the caller's face numbers.
 void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads = 1);
 
 }  // namespace bsnormal::detail

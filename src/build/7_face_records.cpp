@@ -147,16 +147,26 @@ void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsig
     });
 }
 
-void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads) {
+void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads,
+                       std::span<const std::uint32_t> callerFace) {
     copyFanNormals(storage, fans, threads);
     storage.phong.resize(storage.faceCount);
     ClampedFaces clamped(chunkCount(threads, storage.faceCount));
+    // Written at the caller's faces, the records are scattered (fetched ahead, as step 1b moves
+    // them) instead of written in order and moved after: one pass and one array fewer.
+    constexpr std::size_t kAhead = 16;
     forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
-            PhongFace& r = storage.phong[f];
+            PhongFace r;
             setIndices(r.normalIndex, fans, f);
             // A convex blend of the vertex normals stays above the face if each of them does.
             if (lowestVertexNormal(storage, r, geometry.normal[f]) < kSafeMargin) clamped.mark(chunk, r, f);
+            if (callerFace.empty()) {
+                storage.phong[f] = r;
+            } else {
+                if (f + kAhead < end) __builtin_prefetch(&storage.phong[callerFace[f + kAhead]], 1);
+                storage.phong[callerFace[f]] = r;
+            }
         }
     });
     clamped.store(storage, geometry);

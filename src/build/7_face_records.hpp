@@ -16,7 +16,10 @@ namespace bsnormal::detail {
 // Each runs over the faces in parallel (`threads`); the records, the scales and the clamped
 // faces' list are the same for any thread count.
 void buildFlatRecords(FieldStorage& storage, const FaceGeometry& geometry, unsigned threads = 1);
-void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads = 1);
+/// Phong: `callerFace` (step 1b's, or empty) puts face f's record at callerFace[f], as
+/// restoreCallerOrder would move it (the clamped faces' list stays by internal face).
+void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeometry& geometry, unsigned threads = 1,
+                       std::span<const std::uint32_t> callerFace = {});
 void buildPNRecords(FieldStorage& storage, std::span<const glm::vec3> positions,
                     std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
                     unsigned threads = 1);

@@ -115,7 +115,8 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
     switch (options.method) {
     case Method::Phong:
         if (order) order->releaseMesh();  // its records read the fans and face normals alone
-        buildPhongRecords(*storage, fans, geometry, threads);
+        buildPhongRecords(*storage, fans, geometry, threads,
+                          order ? std::span<const std::uint32_t>(order->callerFace) : std::span<const std::uint32_t>{});
         break;
     case Method::PN:
         buildPNRecords(*storage, mesh.positions, mesh.triangles, fans, geometry, threads);

@@ -4,6 +4,7 @@
 // tests/api/parallel_build_test.cpp's.
 
 #include "build/1b_locality.hpp"
+#include "build/7_face_records.hpp"
 #include "common/indices.hpp"
 
 #include "surfaces.hpp"
@@ -134,25 +135,34 @@ TEST_CASE("Locality: the records and the clamped faces go back to the caller's f
     CHECK(storage.clampedNormals[2] == glm::vec3(1.0f));
 }
 
-TEST_CASE("Locality: Phong's records go back to the caller's faces, their vertex normals left in place", "[locality]") {
-    FieldStorage storage;
-    storage.method = Method::Phong;
-    storage.faceCount = 4;
-    storage.phong.resize(4);
-    storage.vertexNormals.resize(6);
-    for (std::uint32_t i = 0; i < 6; ++i) storage.vertexNormals[i] = glm::vec4(float(i), 0.0f, 0.0f, 0.0f);
-    for (std::uint32_t i = 0; i < 4; ++i) storage.phong[i] = PhongFace{{i, i + 1, i + 2}};
-    storage.phong[3].normalIndex[0] |= PhongFace::kClampBit;
-    storage.clampedFaces = {3};
-    storage.clampedNormals = {glm::vec3(3.0f)};
-    const std::vector<std::uint32_t> callerFace = {2, 3, 0, 1};
-    restoreCallerOrder(storage, callerFace, 2);
-    for (std::uint32_t i = 0; i < 4; ++i) {
-        CHECK(storage.phong[callerFace[i]].index(0) == i);
-        CHECK(storage.phong[callerFace[i]].index(2) == i + 2);
+TEST_CASE("Locality: Phong's records are built at the caller's faces, their vertex normals by internal fan", "[locality]") {
+    // Four faces, six fans: face i has fans i, i + 1, i + 2; fan 5's normal is below face 3's
+    // plane, so internal face 3 (the caller's face 1) takes the clamping path.
+    Fans fans;
+    for (std::uint32_t i = 0; i < 4; ++i)
+        for (std::uint32_t k = 0; k < 3; ++k) fans.fanOfCorner.push_back(i + k);
+    for (std::uint32_t i = 0; i < 6; ++i) {
+        fans.vertexOfFan.push_back(i);
+        fans.normal.push_back(i == 5 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0));
     }
-    CHECK(storage.phong[1].clamped());
-    CHECK(storage.vertexNormals[5].x == 5.0f);
-    CHECK(std::vector<std::uint32_t>(storage.clampedFaces.begin(), storage.clampedFaces.end()) ==
-          std::vector<std::uint32_t>{1});
+    FaceGeometry geometry;
+    geometry.normal.assign(4, glm::dvec3(0.0, 0.0, 1.0));
+    geometry.area.assign(4, 1.0);
+    const std::vector<std::uint32_t> callerFace = {2, 3, 0, 1};
+    for (const unsigned threads : {1u, 2u}) {
+        FieldStorage storage;
+        storage.method = Method::Phong;
+        storage.faceCount = 4;
+        buildPhongRecords(storage, fans, geometry, threads, callerFace);
+        restoreCallerOrder(storage, callerFace, threads);
+        for (std::uint32_t i = 0; i < 4; ++i) {
+            CHECK(storage.phong[callerFace[i]].index(0) == i);
+            CHECK(storage.phong[callerFace[i]].index(2) == i + 2);
+            CHECK(storage.phong[callerFace[i]].clamped() == (i == 3));
+        }
+        CHECK(storage.vertexNormals[5].x == 1.0f);
+        CHECK(std::vector<std::uint32_t>(storage.clampedFaces.begin(), storage.clampedFaces.end()) ==
+              std::vector<std::uint32_t>{1});
+        CHECK(storage.clampedNormals[0] == glm::vec3(0.0f, 0.0f, 1.0f));
+    }
 }
