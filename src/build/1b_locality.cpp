@@ -34,7 +34,7 @@ void prefetch(const T* p, bool write = false) {
 }
 
 constexpr int kAxisBits = 10;
-constexpr int kDigitBits = 10;  // three passes of the radix sort, 1024 buckets each (fit in L1)
+constexpr int kDigitBits = 10;  // the radix sort's digits: 1024 buckets each (their counts fit in L1)
 
 }  // namespace
 
@@ -89,16 +89,48 @@ LocalityOrder localityOrder(const MeshView& mesh, unsigned threads) {
         }
     });
     Buffer<std::uint32_t>().swap(vertexCode);
+    // Sorted by the whole word (the face in it makes each unique): stable by key. One pass on the
+    // key's top digit over the whole array, then each of its buckets alone (in the caches) on
+    // the lower digits, least significant first: one pass through memory instead of one a digit.
     {
         Buffer<std::uint64_t> other(faceCount);
-        for (int shift = 0; shift < 3 * kAxisBits; shift += kDigitBits) {
-            std::array<std::uint32_t, (1u << kDigitBits) + 1> start{};
-            auto digit = [&](std::uint64_t x) { return std::size_t((x >> (32 + shift)) & ((1u << kDigitBits) - 1)); };
-            for (const std::uint64_t x : keyed) ++start[digit(x) + 1];
-            for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
-            for (const std::uint64_t x : keyed) other[start[digit(x)]++] = x;
-            keyed.swap(other);
+        constexpr int kTopShift = 32 + 2 * kDigitBits;
+        std::array<std::uint32_t, (1u << kDigitBits) + 1> start{};
+        for (const std::uint64_t x : keyed) ++start[std::size_t(x >> kTopShift) + 1];
+        for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+        {
+            std::array<std::uint32_t, (1u << kDigitBits)> next;
+            std::copy(start.begin(), start.end() - 1, next.begin());
+            for (const std::uint64_t x : keyed) other[next[std::size_t(x >> kTopShift)]++] = x;
         }
+        forEachChunk(
+            threads, start.size() - 1,
+            [&](std::size_t begin, std::size_t end, std::size_t) {
+                Buffer<std::uint64_t> scratch;
+                for (std::size_t bucket = begin; bucket < end; ++bucket) {
+                    std::uint64_t* items = other.data() + start[bucket];
+                    const std::size_t n = start[bucket + 1] - start[bucket];
+                    if (n < 256) {
+                        std::sort(items, items + n);
+                        continue;
+                    }
+                    scratch.resize(n);
+                    std::uint64_t* from = items;
+                    std::uint64_t* to = scratch.data();
+                    for (int shift = 32; shift < kTopShift; shift += kDigitBits) {
+                        std::array<std::uint32_t, (1u << kDigitBits) + 1> at{};
+                        auto digit = [&](std::uint64_t x) { return std::size_t((x >> shift) & ((1u << kDigitBits) - 1)); };
+                        for (std::size_t i = 0; i < n; ++i) ++at[digit(from[i]) + 1];
+                        for (std::size_t d = 1; d < at.size(); ++d) at[d] += at[d - 1];
+                        for (std::size_t i = 0; i < n; ++i) to[at[digit(from[i])]++] = from[i];
+                        std::swap(from, to);
+                    }
+                    // Two passes: the bucket is back in `other`.
+                    static_assert((kTopShift - 32) / kDigitBits == 2);
+                }
+            },
+            1);
+        keyed.swap(other);
     }
 
     LocalityOrder out;
