@@ -38,14 +38,14 @@ constexpr int kDigitBits = 10;  // the radix sort's digits: 1024 buckets each (t
 
 }  // namespace
 
-bool wantsLocalityOrder(std::span<const glm::uvec3> triangles) {
+bool wantsLocalityOrder(std::span<const glm::uvec3> triangles, unsigned threads) {
     if (triangles.size() < kLocalityFewestFaces) return false;
-    std::size_t jumps = 0;
-    for (std::size_t f = 1; f < triangles.size(); ++f) {
-        const std::uint32_t a = triangles[f][0], b = triangles[f - 1][0];
-        jumps += (a > b ? a - b : b - a) > kLocalityWindow ? 1u : 0u;
-    }
-    return jumps > triangles.size() / 4;
+    // Counted chunk by chunk (a count: the same for any cuts).
+    const Buffer<std::uint32_t> jumps = keptBeforeChunks(threads, triangles.size() - 1, [&](std::size_t i) {
+        const std::uint32_t a = triangles[i + 1][0], b = triangles[i][0];
+        return (a > b ? a - b : b - a) > kLocalityWindow;
+    });
+    return jumps.back() > triangles.size() / 4;
 }
 
 void LocalityOrder::releaseMesh() {

@@ -30,7 +30,7 @@ inline constexpr std::uint32_t kLocalityWindow = 4096;
 /// quarter of the consecutive faces jump. From the triangles alone, in one pass: the same answer
 /// for a build and a refit of the same triangles, and for any thread count. A grid, a scan or a
 /// file written in any traversal order jumps only at the ends of its rows or strips.
-bool wantsLocalityOrder(std::span<const glm::uvec3> triangles);
+bool wantsLocalityOrder(std::span<const glm::uvec3> triangles, unsigned threads = 1);
 
 /// A mesh renumbered: internal face i is the caller's face callerFace[i]; its corners in the
 /// caller's order, its vertices renamed by first use (the unused ones last, in the caller's order).

@@ -61,7 +61,9 @@ TEST_CASE("Locality: only large meshes whose consecutive faces mostly jump are r
                 const std::uint32_t first = std::uint32_t(std::min(f, jumps)) * step;
                 triangles[f] = glm::uvec3(first, first + 1, first + 2);
             }
-            CHECK(wantsLocalityOrder(triangles) == (step > kLocalityWindow && jumps > faces / 4));
+            // Counted chunk by chunk on several threads: the same answer.
+            for (const unsigned threads : {1u, 2u, 3u})
+                CHECK(wantsLocalityOrder(triangles, threads) == (step > kLocalityWindow && jumps > faces / 4));
         }
 }
 
