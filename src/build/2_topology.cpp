@@ -45,7 +45,8 @@ std::uint32_t sortByLargerEnd(std::span<std::uint32_t> group, Hi hi, Buffer<std:
 
 }  // namespace
 
-EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads) {
+EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads,
+                               bool withEdgeOfHalfEdge) {
     const auto cornerCount = static_cast<std::uint32_t>(triangles.size() * 3);
     auto hi = [&](std::uint32_t h) {
         return std::max(vertexAt(triangles, h), vertexAt(triangles, nextCorner(h)));
@@ -61,8 +62,10 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     topology.halfEdges = groupByKey(threads, cornerCount, vertexCount + 1, loOrNone, start);
     Buffer<std::uint32_t>& sorted = topology.halfEdges;
     const std::uint32_t liveCount = start[vertexCount];
-    topology.edgeOfHalfEdge.resize(cornerCount);
-    for (std::uint32_t i = liveCount; i < cornerCount; ++i) topology.edgeOfHalfEdge[sorted[i]] = kNone;
+    if (withEdgeOfHalfEdge) {
+        topology.edgeOfHalfEdge.resize(cornerCount);
+        for (std::uint32_t i = liveCount; i < cornerCount; ++i) topology.edgeOfHalfEdge[sorted[i]] = kNone;
+    }
     if (liveCount < cornerCount) {
         sorted.resize(liveCount);
         sorted.shrink_to_fit();  // rare: only where faces repeat a vertex
@@ -89,7 +92,7 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
                 const std::uint32_t h = sorted[i], larger = hi(h);
                 if (larger != previous) topology.first[edge++] = i;
                 previous = larger;
-                topology.edgeOfHalfEdge[h] = edge - 1;
+                if (withEdgeOfHalfEdge) topology.edgeOfHalfEdge[h] = edge - 1;
             }
     });
     topology.first.back() = liveCount;

@@ -30,8 +30,10 @@ struct EdgeTopology {
 /// Groups the half-edges by undirected edge: a counting sort by the smaller end, then each
 /// vertex's group sorted by the larger end (insertion sort on the few of a usual vertex,
 /// std::sort on a hub's): O(V + F) time and memory on bounded valences, O(F log F) at worst; the
-/// same result for any thread count.
-EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads = 1);
+/// same result for any thread count. `withEdgeOfHalfEdge` false: edgeOfHalfEdge left empty (the
+/// fans read the edges' half-edges alone; a mesh with no degenerate face needs no more).
+EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_t vertexCount, unsigned threads = 1,
+                               bool withEdgeOfHalfEdge = true);
 
 /// Per half-edge: the lowest-numbered half-edge of its undirected edge (itself for the first),
 /// kNone for a half-edge whose ends are one vertex. What lets a per-edge computation run once per

@@ -61,20 +61,26 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
     storage->method = options.method;
     storage->faceCount = static_cast<std::uint32_t>(mesh.triangles.size());
 
+    // Step 4 reads each edge's half-edges, not each half-edge's edge: Flat, Phong and PN (whose
+    // fold rule builds the topology again if it needs it) read that table only to find the
+    // neighbours of degenerate faces, so they build it only for a mesh that has one, and free it
+    // before step 4's peak.
+    const bool topologyAfter = options.method == Method::BSpline || options.method == Method::Cubic;
+    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles, threads);
+    const bool anyDegenerate =
+        findFirst(threads, geometry.area.size(), [&](std::size_t f) { return geometry.degenerate(f); }) <
+        geometry.area.size();
     EdgeTopology built;  // step 2's, when no prepared one is given
-    if (!prepared) built = buildEdgeTopology(mesh.triangles, mesh.positions.size(), threads);
+    // Flat reads no more of it: without a degenerate face it builds none.
+    if (!prepared && (options.method != Method::Flat || anyDegenerate))
+        built = buildEdgeTopology(mesh.triangles, mesh.positions.size(), threads, topologyAfter || anyDegenerate);
     const EdgeTopology& topology = prepared ? prepared->edges : built;
     // Degenerate faces borrow their neighbours' normals, found through the topology.
-    FaceGeometry geometry = computeFaceGeometry(mesh.positions, mesh.triangles, threads);
-    assignDegenerateNormals(geometry, mesh.triangles, topology, threads);
+    if (anyDegenerate) assignDegenerateNormals(geometry, mesh.triangles, topology, threads);
     if (options.method == Method::Flat) {
         buildFlatRecords(*storage, geometry, threads);
         return storage;
     }
-
-    // Step 4 reads each edge's half-edges, not each half-edge's edge: for Phong and PN (whose
-    // fold rule builds the topology again if it needs it) that table is freed before step 4's peak.
-    const bool topologyAfter = options.method == Method::BSpline || options.method == Method::Cubic;
     if (!prepared && !topologyAfter) Buffer<std::uint32_t>().swap(built.edgeOfHalfEdge);
     const double crease = double(options.creaseAngleDegrees) * std::numbers::pi / 180.0;
     // A refit's topology holds the fans across every joinable edge: they are the fans wherever
@@ -143,8 +149,8 @@ std::unique_ptr<FieldStorage> buildFieldStorage(const MeshView& caller, const Op
     // Step 1b: the cubic and Phong on an incoherent mesh build on a renumbered copy. Its edges are
     // others than a prepared topology's: they are built from the copy (such a refit is no faster
     // than a fresh build, and its field still the fresh build's, which reorders the same way).
-    if ((options.method == Method::Cubic || options.method == Method::Phong) && wantsLocalityOrder(caller.triangles)) {
-        const unsigned threads = resolveThreads(options.threads);
+    const unsigned threads = resolveThreads(options.threads);
+    if ((options.method == Method::Cubic || options.method == Method::Phong) && wantsLocalityOrder(caller.triangles, threads)) {
         LocalityOrder order = localityOrder(caller, threads);
         std::unique_ptr<FieldStorage> storage = buildValidated(order.view(), options, nullptr, &order);
         order.releaseMesh();
