@@ -13,12 +13,15 @@ namespace bsnormal::detail {
 
 namespace {
 
-// Sorts a group of half-edges with one smaller end by (larger end, half-edge) and returns how
-// many edges (runs of one larger end) it holds. `scratch` holds the keys: larger end above, half-edge below.
+// Sorts a group of half-edges with one smaller end by (larger end, half-edge) and appends to
+// `starts` where its edges (runs of one larger end) begin: `offset`, the group's place in the
+// sorted half-edges, plus their places in it. `scratch` holds the keys: larger end above,
+// half-edge below.
 template <class Hi>
-std::uint32_t sortByLargerEnd(std::span<std::uint32_t> group, Hi hi, Buffer<std::uint64_t>& scratch) {
+void sortByLargerEnd(std::span<std::uint32_t> group, std::uint32_t offset, Hi hi, Buffer<std::uint64_t>& scratch,
+                     Buffer<std::uint32_t>& starts) {
     const std::size_t n = group.size();
-    if (n == 0) return 0;
+    if (n == 0) return;
     scratch.resize(n);
     for (std::size_t i = 0; i < n; ++i) scratch[i] = std::uint64_t(hi(group[i])) << 32 | group[i];
     // Groups hold a vertex's edges to its higher neighbours: a handful, where insertion sort is
@@ -34,13 +37,12 @@ std::uint32_t sortByLargerEnd(std::span<std::uint32_t> group, Hi hi, Buffer<std:
     } else {
         std::sort(scratch.begin(), scratch.begin() + std::ptrdiff_t(n));
     }
-    std::uint32_t edges = 1;
+    starts.push_back(offset);
     group[0] = std::uint32_t(scratch[0]);
     for (std::size_t i = 1; i < n; ++i) {
         group[i] = std::uint32_t(scratch[i]);
-        edges += (scratch[i] >> 32) != (scratch[i - 1] >> 32) ? 1u : 0u;
+        if ((scratch[i] >> 32) != (scratch[i - 1] >> 32)) starts.push_back(offset + std::uint32_t(i));
     }
-    return edges;
 }
 
 }  // namespace
@@ -72,30 +74,32 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     }
 
     // Each group sorted by larger end (then half-edge): the order of (smaller end, larger end,
-    // half-edge), an edge's half-edges adjacent and increasing. Ranges of groups, each counting
-    // its edges, then numbering them from the count of those before it.
+    // half-edge), an edge's half-edges adjacent and increasing. Ranges of groups, each listing
+    // where its edges begin as it sorts them (the larger ends at hand: not gathered again), then
+    // the lists joined in order: edge numbers from the count of those before each range.
     const std::size_t ranges = chunkCount(threads, vertexCount);
+    std::vector<Buffer<std::uint32_t>> starts(ranges);
     Buffer<std::uint32_t> edgesBefore(ranges + 1, 0);
     forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
         Buffer<std::uint64_t> scratch;
-        std::uint32_t edges = 0;
+        starts[range].reserve((start[end] - start[begin]) / 2 + 1);  // two half-edges an edge, on a closed mesh
         for (std::size_t v = begin; v < end; ++v)
-            edges += sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, hi, scratch);
-        edgesBefore[range + 1] = edges;
+            sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, start[v], hi, scratch,
+                            starts[range]);
+        edgesBefore[range + 1] = std::uint32_t(starts[range].size());
     });
     for (std::size_t i = 1; i <= ranges; ++i) edgesBefore[i] += edgesBefore[i - 1];
     topology.first.resize(std::size_t(edgesBefore.back()) + 1);
-    forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
-        std::uint32_t edge = edgesBefore[range];  // edges started before this range
-        for (std::size_t v = begin; v < end; ++v)
-            for (std::uint32_t i = start[v], previous = kNone; i < start[v + 1]; ++i) {
-                const std::uint32_t h = sorted[i], larger = hi(h);
-                if (larger != previous) topology.first[edge++] = i;
-                previous = larger;
-                if (withEdgeOfHalfEdge) topology.edgeOfHalfEdge[h] = edge - 1;
-            }
+    forEachChunk(threads, vertexCount, [&](std::size_t, std::size_t, std::size_t range) {
+        std::copy(starts[range].begin(), starts[range].end(), topology.first.begin() + std::ptrdiff_t(edgesBefore[range]));
+        Buffer<std::uint32_t>().swap(starts[range]);
     });
     topology.first.back() = liveCount;
+    if (withEdgeOfHalfEdge)
+        forEachChunk(threads, vertexCount, [&](std::size_t, std::size_t, std::size_t range) {
+            for (std::uint32_t e = edgesBefore[range]; e < edgesBefore[range + 1]; ++e)
+                for (std::uint32_t i = topology.first[e]; i < topology.first[e + 1]; ++i) topology.edgeOfHalfEdge[sorted[i]] = e;
+        });
     return topology;
 }
 
