@@ -94,6 +94,26 @@ bool isJoinableEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<
     return h1 / 3 != h2 / 3 && vertexAt(triangles, h1) == vertexAt(triangles, nextCorner(h2));  // opposite directions
 }
 
+namespace {
+
+// How far ahead the loops over the edges fetch what they gather through the half-edges.
+constexpr std::uint32_t kAhead = 16;
+
+// Starts fetching what isSmoothEdge reads of an edge's first two faces (the first half-edge's
+// alone on a boundary).
+void prefetchEdgeFaces(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
+                       const FaceGeometry& geometry) {
+    const std::uint32_t first = topology.first[edge], count = topology.first[edge + 1] - first;
+    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(count, 2); ++i) {
+        const std::uint32_t f = topology.halfEdges[first + i] / 3;
+        __builtin_prefetch(&triangles[f]);
+        __builtin_prefetch(&geometry.normal[f]);
+        __builtin_prefetch(&geometry.area[f]);
+    }
+}
+
+}  // namespace
+
 bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
                   const FaceGeometry& geometry, double creaseAngleRadians) {
     if (!isJoinableEdge(topology, edge, triangles)) return false;
@@ -119,6 +139,13 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     CornerSets sets(cornerCount, threads);
     const auto join = [&]<bool Concurrent>(std::size_t begin, std::size_t end) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
+            // The corners' links are gathered at random on a mesh of no spatial order (or step
+            // 1b's, whose neighbours are often far apart): fetched kAhead edges ahead.
+            if (e + kAhead < end && joins[e + kAhead]) {
+                const std::uint32_t* ahead = topology.halfEdges.data() + topology.first[e + kAhead];
+                __builtin_prefetch(&sets.parents()[ahead[0]]);
+                __builtin_prefetch(&sets.parents()[ahead[1]]);  // a joinable edge has two
+            }
             if (!joins[e]) continue;
             const auto halfEdges = topology.halfEdgesOf(e);
             // h1 runs a -> b, h2 runs b -> a: join the corners at a, and the corners at b.
@@ -237,6 +264,7 @@ Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topolog
     // With the joinable fans at hand, whether every joinable edge is smooth (the dihedral
     // angles, in parallel), when the fans are those: no edge's flag is stored for that.
     if (joinableFans && findFirst(threads, topology.edgeCount(), [&](std::size_t e) {
+            if (e + kAhead < topology.edgeCount()) prefetchEdgeFaces(topology, std::uint32_t(e + kAhead), triangles, geometry);
             return isJoinableEdge(topology, std::uint32_t(e), triangles) &&
                    !isSmoothEdge(topology, std::uint32_t(e), triangles, geometry, creaseAngleRadians);
         }) == topology.edgeCount())
@@ -244,8 +272,10 @@ Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topolog
     // Which edges are smooth, in parallel.
     Buffer<std::uint8_t> smooth(topology.edgeCount());
     forEachChunk(threads, smooth.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (auto e = std::uint32_t(begin); e < end; ++e)
+        for (auto e = std::uint32_t(begin); e < end; ++e) {
+            if (e + kAhead < end) prefetchEdgeFaces(topology, e + kAhead, triangles, geometry);
             smooth[e] = isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians);
+        }
     });
     Fans fans = fansAcross(triangles, topology, smooth, threads);
     return fans;
