@@ -114,9 +114,11 @@ void prefetchEdgeFaces(const EdgeTopology& topology, std::uint32_t edge, std::sp
 
 }  // namespace
 
-bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
-                  const FaceGeometry& geometry, double creaseAngleRadians) {
-    if (!isJoinableEdge(topology, edge, triangles)) return false;
+namespace {
+
+// isSmoothEdge of an edge known to be joinable.
+bool isSmoothJoinableEdge(const EdgeTopology& topology, std::uint32_t edge, const FaceGeometry& geometry,
+                          double creaseAngleRadians) {
     const auto halfEdges = topology.halfEdgesOf(edge);
     const std::uint32_t f1 = halfEdges[0] / 3, f2 = halfEdges[1] / 3;
     if (geometry.degenerate(f1) || geometry.degenerate(f2)) return false;
@@ -128,6 +130,13 @@ bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<co
     // atan2 keeps small angles accurate, where acos of the dot product would not.
     const double dihedral = std::atan2(glm::length(glm::cross(n1, n2)), glm::dot(n1, n2));
     return dihedral <= creaseAngleRadians;
+}
+
+}  // namespace
+
+bool isSmoothEdge(const EdgeTopology& topology, std::uint32_t edge, std::span<const glm::uvec3> triangles,
+                  const FaceGeometry& geometry, double creaseAngleRadians) {
+    return isJoinableEdge(topology, edge, triangles) && isSmoothJoinableEdge(topology, edge, geometry, creaseAngleRadians);
 }
 
 namespace {
@@ -266,7 +275,7 @@ Fans findFans(std::span<const glm::uvec3> triangles, const EdgeTopology& topolog
     if (joinableFans && findFirst(threads, topology.edgeCount(), [&](std::size_t e) {
             if (e + kAhead < topology.edgeCount()) prefetchEdgeFaces(topology, std::uint32_t(e + kAhead), triangles, geometry);
             return isJoinableEdge(topology, std::uint32_t(e), triangles) &&
-                   !isSmoothEdge(topology, std::uint32_t(e), triangles, geometry, creaseAngleRadians);
+                   !isSmoothJoinableEdge(topology, std::uint32_t(e), geometry, creaseAngleRadians);
         }) == topology.edgeCount())
         return copyOf(*joinableFans, threads);
     // Which edges are smooth, in parallel.
