@@ -77,6 +77,8 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     // half-edge), an edge's half-edges adjacent and increasing. Ranges of groups, each listing
     // where its edges begin as it sorts them (the larger ends at hand: not gathered again), then
     // the lists joined in order: edge numbers from the count of those before each range.
+    // One range's list becomes the topology's array itself (made exact where a mesh with
+    // boundaries outgrew the guess).
     const std::size_t ranges = chunkCount(threads, vertexCount);
     std::vector<Buffer<std::uint32_t>> starts(ranges);
     Buffer<std::uint32_t> edgesBefore(ranges + 1, 0);
@@ -89,12 +91,19 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
         edgesBefore[range + 1] = std::uint32_t(starts[range].size());
     });
     for (std::size_t i = 1; i <= ranges; ++i) edgesBefore[i] += edgesBefore[i - 1];
-    topology.first.resize(std::size_t(edgesBefore.back()) + 1);
-    forEachChunk(threads, vertexCount, [&](std::size_t, std::size_t, std::size_t range) {
-        std::copy(starts[range].begin(), starts[range].end(), topology.first.begin() + std::ptrdiff_t(edgesBefore[range]));
-        Buffer<std::uint32_t>().swap(starts[range]);
-    });
-    topology.first.back() = liveCount;
+    if (ranges == 1) {
+        starts[0].swap(topology.first);
+        topology.first.push_back(liveCount);
+        if (topology.first.capacity() != topology.first.size()) topology.first.shrink_to_fit();
+    } else {
+        topology.first.resize(std::size_t(edgesBefore.back()) + 1);
+        forEachChunk(threads, vertexCount, [&](std::size_t, std::size_t, std::size_t range) {
+            std::copy(starts[range].begin(), starts[range].end(),
+                      topology.first.begin() + std::ptrdiff_t(edgesBefore[range]));
+            Buffer<std::uint32_t>().swap(starts[range]);
+        });
+        topology.first.back() = liveCount;
+    }
     if (withEdgeOfHalfEdge)
         forEachChunk(threads, vertexCount, [&](std::size_t, std::size_t, std::size_t range) {
             for (std::uint32_t e = edgesBefore[range]; e < edgesBefore[range + 1]; ++e)
