@@ -14,8 +14,7 @@ FaceGeometry computeFaceGeometry(std::span<const glm::vec3> positions,
     FaceGeometry geometry;
     geometry.normal.resize(triangles.size());
     geometry.area.resize(triangles.size());
-    // Blocks taken in turn: a thread slowed down leaves its blocks to the other.
-    forEachBlock(threads, triangles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+    forEachChunk(threads, triangles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t f = begin; f < end; ++f) {
             // Differences of floats are exact in double, so the cross product is accurate even for
             // slivers and for meshes far from the origin.

@@ -192,11 +192,11 @@ private:
 };
 
 // Each fan's weighted sum of its corners' face normals, in increasing corner order, from one
-// pass over the corners cut into blocks: a block sums the fans that no earlier block has a
+// pass over the corners cut into chunks: a chunk sums the fans that no earlier chunk has a
 // corner of (its own: their first corners are in it) and defers its corners of the others, added
-// after, block by block in corner order, so that every fan's additions come in the order of one
+// after, chunk by chunk in corner order, so that every fan's additions come in the order of one
 // loop over the corners (the same sums, bit for bit, for any thread count). Fans are numbered by
-// first corner, so on a coherent mesh a block defers only the few fans across its start. Sets
+// first corner, so on a coherent mesh a chunk defers only the few fans across its start. Sets
 // fans.normal (unit, or a cancelled fan's to be set) and cancelled.
 void sumByCorners(Fans& fans, const FaceGeometry& geometry, const CornerWeights& weights,
                   Buffer<std::uint8_t>& cancelled, unsigned threads) {
@@ -204,25 +204,23 @@ void sumByCorners(Fans& fans, const FaceGeometry& geometry, const CornerWeights&
     Buffer<double> weightSum;
     parallelFill(threads, weightSum, fanCount, 0.0);
     parallelFill(threads, fans.normal, fanCount, glm::dvec3(0.0));
-    // Blocks taken in turn (forEachBlock): the corners' weights (Angle's atan2) are most of
-    // Phong's build, and a thread slowed down leaves its blocks to the other.
-    const std::size_t chunks = blockCount(threads, cornerCount);
-    // The largest fan number in each block, then before it: a block's own fans are those above.
+    const std::size_t chunks = chunkCount(threads, cornerCount);
+    // The largest fan number in each chunk, then before it: a chunk's own fans are those above.
     Buffer<std::uint32_t> largest(chunks, 0);
     if (chunks > 1)
-        forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
             std::uint32_t most = 0;
             for (std::size_t c = begin; c < end; ++c) most = std::max(most, fans.fanOfCorner[c]);
             largest[chunk] = most;
         });
-    Buffer<std::uint32_t> own(chunks, 0);  // fans numbered below own[b] may have a corner before block b
+    Buffer<std::uint32_t> own(chunks, 0);  // fans numbered below own[k] may have a corner before chunk k
     for (std::size_t b = 1; b < chunks; ++b) own[b] = std::max(own[b - 1], largest[b - 1] + 1);
     struct Deferred {
         std::uint32_t corner;
         double weight;
     };
     std::vector<Buffer<Deferred>> deferred(chunks);
-    forEachBlock(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+    forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (auto c = std::uint32_t(begin); c < end; ++c) {
             if (geometry.degenerate(c / 3)) continue;
             const std::uint32_t fan = fans.fanOfCorner[c];
@@ -287,8 +285,8 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
     fans.normal.resize(fans.count());
     Buffer<std::uint8_t> cancelled(fans.count());
     if (!keepCornerGroups && !fans.hasCornerGroups()) {
-        // Without groups at hand or wanted after, the loop over the corners itself, block by
-        // block: the same additions in the same order for each fan, without the pass and the
+        // Without groups at hand or wanted after, the loop over the corners itself, chunk by
+        // chunk: the same additions in the same order for each fan, without the pass and the
         // memory of grouping the corners.
         sumByCorners(fans, geometry, weights, cancelled, threads);
     } else {
@@ -297,7 +295,7 @@ void computeVertexNormals(Fans& fans, std::span<const glm::vec3> positions,
         if (!fans.hasCornerGroups()) fans.byFan = groupCornersByFan(fans, threads);
         const Buffer<std::uint32_t>& start = fans.byFan->start;
         const Buffer<std::uint32_t>& byFan = fans.byFan->corners;
-        forEachBlock(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        forEachChunk(threads, fans.count(), [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t fan = begin; fan < end; ++fan) {
                 glm::dvec3 sum(0.0);
                 double weightSum = 0.0;

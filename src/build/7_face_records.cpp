@@ -151,13 +151,11 @@ void buildPhongRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
                        std::span<const std::uint32_t> callerFace) {
     copyFanNormals(storage, fans, threads);
     storage.phong.resize(storage.faceCount);
-    // Blocks taken in turn, a list of clamped faces each: a thread slowed down leaves its blocks
-    // to the other.
-    ClampedFaces clamped(blockCount(threads, storage.faceCount));
+    ClampedFaces clamped(chunkCount(threads, storage.faceCount));
     // Written at the caller's faces, the records are scattered (fetched ahead, as step 1b moves
     // them) instead of written in order and moved after: one pass and one array fewer.
     constexpr std::size_t kAhead = 16;
-    forEachBlock(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+    forEachChunk(threads, storage.faceCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (std::size_t f = begin; f < end; ++f) {
             PhongFace r;
             setIndices(r.normalIndex, fans, f);
