@@ -82,9 +82,13 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     const std::size_t ranges = chunkCount(threads, vertexCount);
     std::vector<Buffer<std::uint32_t>> starts(ranges);
     Buffer<std::uint32_t> edgesBefore(ranges + 1, 0);
+    // Reserved here, on the calling thread (allocations of the short-lived workers land in
+    // other malloc arenas, whose freed memory the next build faults in again): two half-edges an
+    // edge, on a closed mesh.
+    for (std::size_t range = 0; range < ranges; ++range)
+        starts[range].reserve((start[chunkBegin(vertexCount, range + 1, ranges)] - start[chunkBegin(vertexCount, range, ranges)]) / 2 + 1);
     forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
         Buffer<std::uint64_t> scratch;
-        starts[range].reserve((start[end] - start[begin]) / 2 + 1);  // two half-edges an edge, on a closed mesh
         for (std::size_t v = begin; v < end; ++v)
             sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, start[v], hi, scratch,
                             starts[range]);
