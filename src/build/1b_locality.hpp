@@ -30,7 +30,7 @@ inline constexpr std::uint32_t kLocalityWindow = 4096;
 /// quarter of the consecutive faces jump. From the triangles alone, in one pass: the same answer
 /// for a build and a refit of the same triangles, and for any thread count. A grid, a scan or a
 /// file written in any traversal order jumps only at the ends of its rows or strips.
-bool wantsLocalityOrder(std::span<const glm::uvec3> triangles);
+bool wantsLocalityOrder(std::span<const glm::uvec3> triangles, unsigned threads = 1);
 
 /// A mesh renumbered: internal face i is the caller's face callerFace[i]; its corners in the
 /// caller's order, its vertices renamed by first use (the unused ones last, in the caller's order).
@@ -49,8 +49,8 @@ struct LocalityOrder {
 /// function of the mesh alone, not of `threads`).
 LocalityOrder localityOrder(const MeshView& mesh, unsigned threads = 1);
 
-/// A Cubic or Phong field built on the renumbered mesh, its records (and its clamped faces' list)
-/// moved to the caller's face numbers.
+/// A Cubic or Phong field built on the renumbered mesh, its clamped faces' list (and Cubic's
+/// records; Phong's are built at the caller's faces) moved to the caller's face numbers.
 void restoreCallerOrder(FieldStorage& storage, std::span<const std::uint32_t> callerFace, unsigned threads = 1);
 
 }  // namespace bsnormal::detail
