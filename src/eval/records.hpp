@@ -30,7 +30,7 @@ inline constexpr float kInt16Max = 32767.0f;
 inline constexpr float kInt8Max = 127.0f;
 
 /// std::lround(x) (nearest, halves away from zero), bit for bit, without its library call: the
-/// build rounds 45 values a Cubic face. Exact for |x| < 2^31: the truncation t and x - t are exact
+/// build rounds 46 values a Cubic face. Exact for |x| < 2^31: the truncation t and x - t are exact
 /// there; other values (NaN included) take std::lround.
 inline long roundHalfAway(double x) {
     if (!(std::abs(x) < 0x1p31)) return std::lround(x);
