@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -175,7 +176,13 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     faces.resize(std::min(faces.size(), std::size_t(std::max(0, worst))));
     r.worstFaces = std::move(faces);
 
-    r.kink = crossEdgeKink(mesh, smoothEdges(mesh, {}, creaseDegrees), evaluate);
+    const std::vector<EdgeSides> smooth = smoothEdges(mesh, {}, creaseDegrees);
+    r.kink = crossEdgeKink(mesh, smooth, evaluate);
+    // Apart: the smooth edges the field joins, without those the fold rule cut (docs/method.md,
+    // section 2, "Folds"), where the field is not continuous and its derivatives disagree most.
+    std::vector<EdgeSides> smoothJoined;
+    std::copy_if(smooth.begin(), smooth.end(), std::back_inserter(smoothJoined), [&](const EdgeSides& e) { return joins(field, e); });
+    r.kinkJoined = crossEdgeKink(mesh, smoothJoined, evaluate);
 
     // Continuity over the edges the field joins: both faces give the same vertex normal at both ends.
     const std::vector<EdgeSides> joined = joinedEdges(mesh, field);

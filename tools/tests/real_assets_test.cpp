@@ -174,6 +174,7 @@ TEST_CASE("Real assets: a small run gives finite figures", "[realasset]") {
             CHECK(r.p99 <= r.max);
             CHECK(r.max < 180.0);
             CHECK(std::isfinite(r.kink));
+            CHECK(std::isfinite(r.kinkJoined));
             CHECK(std::isfinite(r.c0Joined));
             CHECK(r.unjoinedShare >= 0.0);
             CHECK(r.unjoinedShare < 1.0);
@@ -184,6 +185,24 @@ TEST_CASE("Real assets: a small run gives finite figures", "[realasset]") {
     const double truthKink = suite::realTruthKink(asset.computed, dense, 40.0f);
     CHECK(std::isfinite(truthKink));
     CHECK(truthKink > 0.0);
+}
+
+TEST_CASE("Real assets: the kink over joined edges leaves out the edges the fold rule cut, and is the kink where every smooth edge is joined",
+          "[realasset]") {
+    auto figures = [](const char* name, int size) {
+        const suite::DenseReference dense(kData / "meshes" / (std::string(name) + ".obj"), 180.0f);
+        const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", name, size);
+        const suite::RealSample sample = suite::sampleRealAsset(asset.computed, dense, 1000, 1);
+        const NormalField field = NormalField::build(asset.computed.viewWithoutNormals(), {Method::Cubic, VertexWeighting::Angle, 180.0f});
+        return suite::measureRealField(asset.computed, field, sample, 180.0f, 0);
+    };
+    // teapot_499: 36 of its smooth edges are cut at folds; they carry most of the cubic's kink.
+    const suite::RealFigures folded = figures("teapot", 499);
+    CHECK(folded.unjoinedShare > 0.01);
+    CHECK(folded.kinkJoined < 0.5 * folded.kink);
+    // spot_1000: no fold, every smooth edge joined: the same edges, the same figure.
+    const suite::RealFigures whole = figures("spot", 1000);
+    CHECK(whole.kinkJoined == whole.kink);
 }
 
 TEST_CASE("Held-out assets: decimated ones keep dense vertices, bunny_lowres lies near the dense bunny, baked normals are the dense ones",
