@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
                     const MeshView view = baked ? m.view() : m.viewWithoutNormals();
                     const Options base{Method::PN, VertexWeighting::Angle, family.creaseDegrees};
                     const NormalField libPN = NormalField::build(view, base);
-                    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(m, libPN);
+                    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(suite::sharedEdges(m), libPN);
                     auto row = [&](const std::string& construction, const suite::Evaluator& evaluate, double residual,
                                    const prototypes::PrototypeField* proto = nullptr) {
                         const Figures r = measure(m, evaluate, sample, family.creaseDegrees, libPN, joined);

@@ -173,11 +173,11 @@ bool joins(const NormalField& field, const EdgeSides& e) {
            field.vertexNormal(e.face[0], e.to[0]) == field.vertexNormal(e.face[1], e.to[1]);
 }
 
-std::vector<EdgeSides> joinedEdges(const Mesh& mesh, const NormalField& field) {
-    std::vector<EdgeSides> edges;
-    for (const EdgeSides& e : sharedEdges(mesh))
-        if (joins(field, e)) edges.push_back(e);
-    return edges;
+std::vector<EdgeSides> joinedEdges(std::span<const EdgeSides> edges, const NormalField& field) {
+    std::vector<EdgeSides> joined;
+    for (const EdgeSides& e : edges)
+        if (joins(field, e)) joined.push_back(e);
+    return joined;
 }
 
 std::vector<EdgeSides> smoothEdges(const Mesh& mesh, std::span<const std::uint32_t> faces, float creaseDegrees) {

@@ -73,9 +73,9 @@ std::vector<EdgeSides> sharedEdges(const Mesh& mesh);
 /// (docs/method.md, section 2, "Folds"), leave edges unjoined; continuity is promised on the rest.
 bool joins(const NormalField& field, const EdgeSides& e);
 
-/// The shared edges of `mesh` that `field` joins (joins), in sharedEdges' order: the edges its C0
-/// gap is measured over.
-std::vector<EdgeSides> joinedEdges(const Mesh& mesh, const NormalField& field);
+/// Those of `edges` (e.g. sharedEdges or smoothEdges of the field's mesh) that `field` joins
+/// (joins), in their order: the edges its C0 gap is measured over.
+std::vector<EdgeSides> joinedEdges(std::span<const EdgeSides> edges, const NormalField& field);
 
 /// The mesh's smooth edges as the metrics see them: shared edges with consistent winding, both
 /// faces in `faces` (all when empty), dihedral angle at most `creaseDegrees`.

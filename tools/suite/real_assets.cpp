@@ -3,7 +3,6 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -180,13 +179,11 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     r.kink = crossEdgeKink(mesh, smooth, evaluate);
     // Apart: the smooth edges the field joins, without those the fold rule cut (docs/method.md,
     // section 2, "Folds"), where the field is not continuous and its derivatives disagree most.
-    std::vector<EdgeSides> smoothJoined;
-    std::copy_if(smooth.begin(), smooth.end(), std::back_inserter(smoothJoined), [&](const EdgeSides& e) { return joins(field, e); });
-    r.kinkJoined = crossEdgeKink(mesh, smoothJoined, evaluate);
+    r.kinkJoined = crossEdgeKink(mesh, joinedEdges(smooth, field), evaluate);
 
     // Continuity over the edges the field joins: both faces give the same vertex normal at both ends.
-    const std::vector<EdgeSides> joined = joinedEdges(mesh, field);
     const std::vector<EdgeSides> shared = sharedEdges(mesh);
+    const std::vector<EdgeSides> joined = joinedEdges(shared, field);
     const auto manifold = std::size_t(std::count_if(shared.begin(), shared.end(), [](const EdgeSides& e) { return e.consistent(); }));
     r.c0Joined = continuityJump(mesh, joined, evaluate);
     r.unjoinedShare = manifold == 0 ? 0.0 : double(manifold - joined.size()) / double(manifold);

@@ -48,7 +48,7 @@ TEST_CASE("Prototypes on spot_500: corners, C0 on joined edges, PN equals the li
     for (const Case& c : cases) {
         const Mesh& mesh = *c.mesh;
         const NormalField libPN = NormalField::build(c.view, {Method::PN, VertexWeighting::Angle, 180.0f});
-        const std::vector<suite::EdgeSides> joined = suite::joinedEdges(mesh, libPN);
+        const std::vector<suite::EdgeSides> joined = suite::joinedEdges(suite::sharedEdges(mesh), libPN);
         REQUIRE(joined.size() > 600);
 
         for (const prototypes::Variant& v : prototypes::standardVariants()) {

@@ -264,7 +264,7 @@ namespace {
 // The largest angle (degrees) between the two faces' normals along the edges `field` joins,
 // `samples` points an edge from each face (suite::continuityJump), and the number of joined edges.
 std::pair<double, std::size_t> joinedEdgeGap(const Mesh& mesh, const NormalField& field, int samples) {
-    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(mesh, field);
+    const std::vector<suite::EdgeSides> joined = suite::joinedEdges(suite::sharedEdges(mesh), field);
     const auto evaluate = [&](std::uint32_t face, glm::vec2 at) { return field.evaluateNormal(face, at); };
     return {suite::continuityJump(mesh, joined, evaluate, samples), joined.size()};
 }
