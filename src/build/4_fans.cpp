@@ -112,10 +112,6 @@ void prefetchEdgeFaces(const EdgeTopology& topology, std::uint32_t edge, std::sp
     }
 }
 
-}  // namespace
-
-namespace {
-
 // isSmoothEdge of an edge known to be joinable.
 bool isSmoothJoinableEdge(const EdgeTopology& topology, std::uint32_t edge, const FaceGeometry& geometry,
                           double creaseAngleRadians) {
