@@ -193,16 +193,16 @@ glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], d
     return ((8.0 - 18.0 * s) * corners + (9.0 * s - 3.0) * edges) / 6.0;
 }
 
-Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles, const Fans& fans,
-                                          const FaceGeometry& geometry, const EdgeTopology& topology,
-                                          unsigned threads) {
+CubicEdges findCubicEdges(std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
+                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads) {
     auto normal = [&](std::size_t corner) { return cubicCornerNormal(fans, corner); };
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
     // normal at both of its ends (the edges the field is continuous across). Degenerate faces
     // do not count: one on an edge would otherwise cut the join of the two faces that shade.
-    Buffer<std::uint32_t> joined;
-    parallelFill(threads, joined, 3 * triangles.size(), kNone);
-    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t) {
+    CubicEdges out;
+    parallelFill(threads, out.joined, 3 * triangles.size(), kNone);
+    std::vector<std::vector<std::array<std::uint32_t, 2>>> cut(chunkCount(threads, topology.edgeCount()));
+    forEachChunk(threads, topology.edgeCount(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         for (auto e = std::uint32_t(begin); e < end; ++e) {
             std::uint32_t h[2], count = 0;
             for (const std::uint32_t half : topology.halfEdgesOf(e)) {
@@ -215,18 +215,23 @@ Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles,
             if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
                 vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
                 continue;
-            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) continue;
-            joined[a] = b;
-            joined[b] = a;
+            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) {
+                if (isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians))
+                    cut[chunk].push_back({std::min(a, b), std::max(a, b)});
+                continue;
+            }
+            out.joined[a] = b;
+            out.joined[b] = a;
         }
     });
-
-    return joined;
+    for (const auto& part : cut) out.cut.insert(out.cut.end(), part.begin(), part.end());
+    return out;
 }
 
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
+                                   const Fans& fans, const FaceGeometry& geometry, CubicEdges edges,
                                    unsigned threads) {
+    const Buffer<std::uint32_t>& joined = edges.joined;
     // The loops whose every item writes its own elements run in parallel, the fit's and the
     // residual's sums per group too (below), and the grouping of the fans. The costliest loops (PN's
     // steps, the fit, the residual, the correction) take blocks in turn (forEachBlock), not
@@ -595,6 +600,14 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const glm::dvec3 dgReversed[3] = {dg[2], dg[1], dg[0]}, dfReversed[3] = {df[2], df[1], df[0]};
         if (side(kinkG, dgReversed, dfReversed, heightG, v)) std::copy(v, v + 3, atG);
     };
+    // Face F's derivatives across its half-edge c at t = 0, 1/2, 1 along it (p: F's corners).
+    auto crossDerivatives = [&](const Cubic& F, const WeightGradients& gradients, const glm::dvec3 p[3], std::size_t c,
+                                glm::dvec3 at[3]) {
+        const glm::dvec3 u = across(c, p);
+        double rate[3];
+        for (int a = 0; a < 3; ++a) rate[a] = glm::dot(gradients.g[a], u);
+        for (int s = 0; s < 3; ++s) at[s] = directional(F, rate, int(c % 3), s);
+    };
     // The correction's array holds, per joined half-edge, first its own face's derivative across
     // it at t = 0, 1/2, 1 along it (each face's cubic made once, not again for each neighbour),
     // then its V; every element is written (no fill). One pass over the faces, block by block:
@@ -606,7 +619,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         for (std::size_t f = begin; f < end; ++f) {
             glm::dvec3* derivatives = &out.correction[9 * f];
             const bool any = joined[3 * f] != kNone || joined[3 * f + 1] != kNone || joined[3 * f + 2] != kNone;
-            if (!any || geometry.degenerate(f)) {  // (findJoinedHalfEdges joins no degenerate face)
+            if (!any || geometry.degenerate(f)) {  // (findCubicEdges joins no degenerate face)
                 std::fill(derivatives, derivatives + 9, glm::dvec3(0.0));
             } else {
                 glm::dvec3 p[3];
@@ -616,14 +629,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
                 for (int k = 0; k < 3; ++k) {
                     const std::size_t c = 3 * f + std::size_t(k);
                     glm::dvec3* atC = derivatives + 3 * k;
-                    if (joined[c] == kNone) {
-                        std::fill(atC, atC + 3, glm::dvec3(0.0));
-                        continue;
-                    }
-                    const glm::dvec3 u = across(c, p);
-                    double rate[3];
-                    for (int a = 0; a < 3; ++a) rate[a] = glm::dot(gradients.g[a], u);
-                    for (int s = 0; s < 3; ++s) atC[s] = directional(F, rate, k, s);
+                    if (joined[c] == kNone) std::fill(atC, atC + 3, glm::dvec3(0.0));
+                    else crossDerivatives(F, gradients, p, c, atC);
                 }
             }
             for (int k = 0; k < 3; ++k) {
@@ -636,6 +643,20 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         for (std::size_t c = 3 * begin; c < 3 * end; ++c) {
             const std::size_t cg = joined[c], g = cg / 3;
             if (cg != kNone && c < cg && (g < begin || g >= end)) finishEdge(c, cg);
+        }
+    });
+    // The cut edges (docs/method.md, section 10, "Cut edges"): the same correction, so both faces'
+    // cross derivatives meet although their normals differ at an end. Rare: each edge on its own,
+    // its two faces' cubics made again.
+    forEachChunk(threads, edges.cut.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t i = begin; i < end; ++i) {
+            for (const std::uint32_t c : edges.cut[i]) {
+                const std::size_t f = c / 3;
+                glm::dvec3 p[3];
+                for (int k = 0; k < 3; ++k) p[k] = position(3 * f + k);
+                crossDerivatives(cubicOf(f), weightGradients(p, geometry.normal[f]), p, c, &out.correction[3 * std::size_t(c)]);
+            }
+            finishEdge(edges.cut[i][0], edges.cut[i][1]);
         }
     });
     return out;

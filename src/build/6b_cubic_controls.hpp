@@ -1,7 +1,7 @@
 #pragma once
 // Step 6b, Method::Cubic only: the cubic Bezier controls of every face and the cross-derivative
-// correction of every joined edge (docs/method.md, "The cubic method"). Runs on the final fans
-// (the fold rule of step 5 already ran); of the topology it needs only findJoinedHalfEdges'.
+// correction of every joined or cut smooth edge (docs/method.md, "The cubic method"). Runs on the final fans
+// (the fold rule of step 5 already ran); of the topology it needs only findCubicEdges'.
 
 #include "build/2_topology.hpp"
 #include "build/3_face_geometry.hpp"
@@ -11,6 +11,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,7 +32,7 @@ struct CubicControls {
     Buffer<std::uint32_t> pairOf;
     Buffer<std::uint8_t> reversed;
     /// Per half-edge, the correction V at t = 0, 1/2, 1 along it ([3 c + i]); zero where the edge
-    /// is not joined.
+    /// is neither joined nor cut.
     Buffer<glm::dvec3> correction;
     /// Per face, the centre rule's fade x in [0, 1] (0: step kCubicCentreStep, 1: kCubicAdaptiveStep).
     Buffer<double> centre;
@@ -41,13 +43,24 @@ struct CubicControls {
     }
 };
 
-/// Per half-edge: the other half-edge of a manifold, consistently wound edge where both faces
-/// are non-degenerate and have the same normal at both of its ends (the edges the field is
-/// continuous across, "joined"), kNone elsewhere. The one thing of the topology step 6b reads:
-/// the pipeline frees the topology after it, before 6b's large arrays.
-Buffer<std::uint32_t> findJoinedHalfEdges(std::span<const glm::uvec3> triangles, const Fans& fans,
-                                          const FaceGeometry& geometry, const EdgeTopology& topology,
-                                          unsigned threads = 1);
+/// The edges step 6b reads of the topology (the pipeline frees the topology after finding them,
+/// before 6b's large arrays).
+struct CubicEdges {
+    /// Per half-edge: the other half-edge of a manifold, consistently wound edge where both faces
+    /// are non-degenerate and have the same normal at both of its ends (the edges the field is
+    /// continuous across, "joined"), kNone elsewhere.
+    Buffer<std::uint32_t> joined;
+    /// The smooth edges the field does not join: manifold, consistently wound, both faces
+    /// non-degenerate and at most the crease angle apart, but a normal differs at an end (the
+    /// fold rule of step 5 cut the edge, or a cancelled fan split). Each as its two half-edges,
+    /// the lower first, in the topology's edge order. They get the correction too (docs/method.md,
+    /// section 10, "Cut edges"); rare (none on a mesh without folds).
+    std::vector<std::array<std::uint32_t, 2>> cut;
+};
+
+/// The joined and the cut edges.
+CubicEdges findCubicEdges(std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
+                          const EdgeTopology& topology, double creaseAngleRadians, unsigned threads = 1);
 
 /// The corner normals the cubic interpolates: the fans' normals rounded to float, as the records
 /// keep them.
@@ -75,9 +88,9 @@ inline double cubicGate(double rho, double gate) {
     return 1.0 / (1.0 + (q * q) * (q * q));
 }
 
-/// `joined`: findJoinedHalfEdges' (freed on return).
+/// `edges`: findCubicEdges' (freed on return).
 CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                   const Fans& fans, const FaceGeometry& geometry, Buffer<std::uint32_t> joined,
+                                   const Fans& fans, const FaceGeometry& geometry, CubicEdges edges,
                                    unsigned threads = 1);
 
 /// The centre control of a face from its corner normals n, its six edge controls (absolute, in the

@@ -104,10 +104,10 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
         // The cubic's controls and corrections need the faces across each joined edge, and nothing
         // else of the topology: it is freed before their arrays; the faces' areas and the fans'
         // vertices (6b's last) before the records'.
-        Buffer<std::uint32_t> joinedHalfEdges = findJoinedHalfEdges(mesh.triangles, fans, geometry, topology, threads);
+        CubicEdges edges = findCubicEdges(mesh.triangles, fans, geometry, topology, crease, threads);
         built = {};
         const CubicControls controls =
-            computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, std::move(joinedHalfEdges), threads);
+            computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, std::move(edges), threads);
         Buffer<double>().swap(geometry.area);
         Buffer<std::uint32_t>().swap(fans.vertexOfFan);
         if (order) order->releaseMesh();  // the records read neither positions nor triangles

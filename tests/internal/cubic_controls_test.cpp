@@ -12,8 +12,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
 
 using namespace bsnormal;
@@ -22,7 +24,7 @@ using namespace bsnormal::detail;
 namespace {
 
 struct Step6b {
-    Buffer<std::uint32_t> joined;
+    CubicEdges edges;
     CubicControls controls;
 };
 
@@ -36,8 +38,8 @@ Step6b run(const Mesh& mesh, double creaseDegrees, unsigned threads) {
     computeVertexNormals(fans, mesh.positions, mesh.triangles, geometry, VertexWeighting::Angle, {}, &topology, crease,
                          threads, false);
     Step6b out;
-    out.joined = findJoinedHalfEdges(mesh.triangles, fans, geometry, topology, threads);
-    out.controls = computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, out.joined, threads);
+    out.edges = findCubicEdges(mesh.triangles, fans, geometry, topology, crease, threads);
+    out.controls = computeCubicControls(mesh.positions, mesh.triangles, fans, geometry, out.edges, threads);
     return out;
 }
 
@@ -73,16 +75,16 @@ TEST_CASE("Cubic controls: threads 2, 3 and 8 give the 1-thread controls and cor
     }
 }
 
-TEST_CASE("Cubic controls: the correction is +0 on every unjoined half-edge and not zero on the joined ones of a smooth mesh",
+TEST_CASE("Cubic controls: the correction is +0 on every half-edge neither joined nor cut, and not zero on the joined ones of a smooth mesh",
           "[cubic]") {
     const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;
     for (const unsigned threads : {1u, 2u}) {
         // A crease of 4 degrees: joined and unjoined edges side by side.
         const Step6b step = run(test::shuffled(torus, 5), 4.0, threads);
         const Buffer<glm::dvec3>& correction = step.controls.correction;
-        REQUIRE(correction.size() == 3 * step.joined.size());
+        REQUIRE(correction.size() == 3 * step.edges.joined.size());
         std::size_t joined = 0, unjoined = 0, unjoinedNonZero = 0, joinedZero = 0;
-        for (std::size_t c = 0; c < step.joined.size(); ++c) {
+        for (std::size_t c = 0; c < step.edges.joined.size(); ++c) {
             bool zero = true, positiveZero = true;
             for (int s = 0; s < 3; ++s)
                 for (int i = 0; i < 3; ++i) {
@@ -90,7 +92,7 @@ TEST_CASE("Cubic controls: the correction is +0 on every unjoined half-edge and 
                     zero = zero && x == 0.0;
                     positiveZero = positiveZero && x == 0.0 && !std::signbit(x);
                 }
-            if (step.joined[c] == kNone) {
+            if (step.edges.joined[c] == kNone) {
                 ++unjoined;
                 unjoinedNonZero += positiveZero ? 0 : 1;
             } else {
@@ -101,7 +103,48 @@ TEST_CASE("Cubic controls: the correction is +0 on every unjoined half-edge and 
         INFO("threads " << threads << ": " << joined << " joined, " << unjoined << " unjoined half-edges");
         CHECK(joined > 0);
         CHECK(unjoined > 0);
+        CHECK(step.edges.cut.empty());  // its unjoined edges are creases (above 4 degrees), not cuts
         CHECK(unjoinedNonZero == 0);
         CHECK(joinedZero == 0);
+    }
+}
+
+TEST_CASE("Cubic controls: the edges the fold rule cut are found, unjoined and smooth, and get a correction on both sides",
+          "[cubic][folds]") {
+    // spot_2000 (data/realasset/README.md): face 1517 folds back at its corner 1, which the fold rule
+    // detaches; the two edges at that corner are cut.
+    const std::filesystem::path dir = BSNORMAL_TEST_REALASSETS;
+    REQUIRE(std::filesystem::is_directory(dir));
+    const Mesh spot = loadMesh(dir / "spot_2000.obj", {.keepNormals = false});
+    const Step6b reference = run(spot, 180.0, 1);
+    const CubicEdges& edges = reference.edges;
+    REQUIRE(!edges.cut.empty());
+    std::size_t atTheFold = 0;
+    for (const auto& [c, cg] : edges.cut) {
+        INFO("cut half-edges " << c << ", " << cg);
+        CHECK(c < cg);
+        CHECK(edges.joined[c] == kNone);
+        CHECK(edges.joined[cg] == kNone);
+        // The two half-edges of one edge, run in opposite directions.
+        CHECK(spot.triangles[c / 3][c % 3] == spot.triangles[cg / 3][(cg + 1) % 3]);
+        CHECK(spot.triangles[cg / 3][cg % 3] == spot.triangles[c / 3][(c + 1) % 3]);
+        atTheFold += c / 3 == 1517 || cg / 3 == 1517;
+        for (const std::uint32_t h : {c, cg}) {
+            double largest = 0.0;
+            for (int s = 0; s < 3; ++s) {
+                const glm::dvec3& v = reference.controls.correction[3 * std::size_t(h) + std::size_t(s)];
+                CHECK(std::isfinite(v.x + v.y + v.z));
+                largest = std::max({largest, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+            }
+            CHECK(largest > 0.0);
+        }
+    }
+    CHECK(atTheFold == 2);
+    // The cut edges' pass runs in chunks: the same bits on any thread count.
+    for (const unsigned threads : {2u, 3u}) {
+        INFO("threads " << threads);
+        const Step6b other = run(spot, 180.0, threads);
+        CHECK(other.edges.cut == edges.cut);
+        CHECK(sameBits(other.controls.correction, reference.controls.correction));
     }
 }

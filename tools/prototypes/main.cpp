@@ -130,7 +130,7 @@ void runAnalytic(std::FILE* out, const std::vector<prototypes::Variant>& variant
                     row(label, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }, 0.0);
                 }
                 for (const prototypes::Variant& v : variants) {
-                    const prototypes::PrototypeField field(mesh, libPN, v);
+                    const prototypes::PrototypeField field(mesh, libPN, v, surface.creaseAngleDegrees);
                     row(v.name, [&](std::uint32_t f, glm::vec2 b) { return glm::vec3(field.evaluate(f, glm::dvec2(b))); },
                         field.medianFitResidual(), field.medianInconsistency());
                 }
@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
                         row(label, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); }, 0.0);
                     }
                     for (const prototypes::Variant& v : variants) {
-                        const prototypes::PrototypeField field(m, libPN, v);
+                        const prototypes::PrototypeField field(m, libPN, v, family.creaseDegrees);
                         row(v.name,
                             [&](std::uint32_t f, glm::vec2 b) { return glm::vec3(field.evaluate(f, glm::dvec2(b))); },
                             field.meanFitResidual(), &field);

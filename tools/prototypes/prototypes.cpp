@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <tuple>
 #include <utility>
 
@@ -111,7 +112,8 @@ std::vector<Variant> standardVariants() {
     }
     {
         // The library's Cubic: cadapt25 with the gated midpoint shift and kink target (docs/method.md,
-        // 10) and the correction's falloff (-fall; -midg: before it), the kink target alone, and
+        // 10), the correction's falloff and the correction on cut edges (-fall-cut; -fall: before
+        // the cut edges, docs/prototypes.md, section 9; -midg: before the falloff), the kink target alone, and
         // three constructions the analytic suite's losses were measured with (docs/prototypes.md,
         // 7): the affine fit without the correction, the fit of the normals' differences, and the
         // vertex bump. Other combinations: x:... (parseVariant).
@@ -126,6 +128,9 @@ std::vector<Variant> standardVariants() {
         v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg", Base::Hermite, Correction::Average, cubic});
         cubic.correctionFalloff = 0.75;
         v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg-fall", Base::Hermite, Correction::Average, cubic});
+        cubic.correctCutEdges = true;
+        v.push_back({"hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut", Base::Hermite, Correction::Average, cubic});
+        cubic.correctCutEdges = false;
         FitOptions affine = symHalf;
         affine.adaptiveStep = 0.25;
         affine.constantAlpha = 1.0;
@@ -204,6 +209,8 @@ std::optional<Variant> parseVariant(const std::string& name) {
         else if (key == "fall") v.fit.correctionFalloff = x;
         else if (key == "agate") v.fit.anisoGate = x;
         else if (key == "smooth") v.fit.smoothJacobian = x;
+        else if (key == "cut") v.fit.correctCutEdges = x != 0.0;
+        else if (key == "cutn") v.fit.cutNormalized = x != 0.0;
         else if (key == "agr") v.fit.alphaGate = x;
         else if (key == "cpn") v.fit.centreTowardPN = x;
         else if (key == "xpn") v.fit.crossTowardPN = x;
@@ -307,7 +314,7 @@ struct Row {
 
 }  // namespace
 
-PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant) {
+PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant, double creaseDegrees) {
     const std::size_t faceCount = mesh.triangles.size();
     lambdaFalloff_ = variant.fit.lambdaFalloff;
     lambdaReach_ = variant.fit.lambdaReach;
@@ -787,7 +794,22 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
             Face& F = faces_[f];
             for (int k = 0; k < 3; ++k) {
                 for (auto& v : F.v[k]) v = glm::dvec3(0.0);
-                const auto [g, kg] = joinedAcross(f, k);
+                auto [g, kg] = joinedAcross(f, k);
+                bool cut = false;
+                if (g < 0 && variant.fit.correctCutEdges) {
+                    // A cut edge: smooth at the crease angle, but not joined.
+                    const auto [h, kh] = across(f, k);
+                    if (h >= 0) {
+                        const glm::dvec3& a = F.normal;
+                        const glm::dvec3& b = faces_[std::size_t(h)].normal;
+                        const double deg = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
+                        if (deg <= creaseDegrees) {
+                            g = h;
+                            kg = kh;
+                            cut = true;
+                        }
+                    }
+                }
                 if (g < 0) continue;
                 const Face& G = faces_[std::size_t(g)];
                 const int k1 = (k + 1) % 3, kg1 = (kg + 1) % 3;
@@ -836,6 +858,16 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                                 gate = 1.0 / (1.0 + std::pow(rho, variant.fit.gatePower));
                             }
                             delta += 0.5 * variant.fit.kinkTarget * gate * K;
+                            if (cut && variant.fit.cutNormalized) {
+                                const glm::dvec3 nf = cubicValue(F.c, wf), ng = cubicValue(G.c, wg);
+                                const double lf = glm::length(nf), lg = glm::length(ng);
+                                const glm::dvec3 hf = nf / lf, hg = ng / lg;
+                                auto proj = [](const glm::dvec3& x, const glm::dvec3& h) { return x - glm::dot(x, h) * h; };
+                                const glm::dvec3 dg = directional(G, wg, ug);
+                                const glm::dvec3 tf = proj(df, hf) / lf, tg = proj(dg, hg) / lg;
+                                const glm::dvec3 want = 0.5 * (tf - tg) + 0.5 * variant.fit.kinkTarget * gate * K;
+                                delta = lf * proj(want, hf) - proj(df, hf);
+                            }
                         }
                     } else {
                         const glm::dvec3 cross = 0.5 * (uf - ug);

@@ -138,6 +138,13 @@ struct FitOptions {
     double lambdaReach = 0.0;
     /// S_i' = (1 - x) S_i + x times the mean over the one-ring's corners j of P_i S_j P_i (key smooth).
     double smoothJacobian = 0.0;
+    /// The correction also on the smooth edges the field does not join (the fold rule's cuts:
+    /// consistently wound, the faces at most the crease angle apart; key cut; the library's since
+    /// docs/prototypes.md, section 9). With it, cutNormalized: average the normalized field's
+    /// cross derivatives there instead, each side projected into its own value's tangent plane
+    /// (key cutn).
+    bool correctCutEdges = false;
+    bool cutNormalized = false;
     /// With alphaGate > 0: alpha = alphaLow + (constantAlpha - alphaLow) gate(rho_g, alphaGate)
     /// (keys agr, alo).
     double alphaGate = 0.0;
@@ -168,10 +175,11 @@ std::vector<Variant> standardVariants();
 std::optional<Variant> parseVariant(const std::string& name);
 
 /// One prototype built on a mesh. The corner normals are `corners`' vertexNormal (a field built on
-/// the same mesh, which decides the vertex normals: computed, baked, split at creases).
+/// the same mesh, which decides the vertex normals: computed, baked, split at creases), and
+/// `creaseDegrees` the crease angle it was built with (which edges are smooth).
 class PrototypeField {
 public:
-    PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant);
+    PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant, double creaseDegrees = 180.0);
 
     /// The unit normal at barycentric (u, v) of `face` (weights 1 - u - v, u, v), with the
     /// library's hemisphere rule (a blend below the face is lifted into its plane).

@@ -105,13 +105,13 @@ TEST_CASE("The averaging correction gives both faces of an edge opposite cross d
     CHECK(pnG < 0.25 * pn);
 }
 
-TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall to its storage rounding on spot_500", "[prototypes]") {
+TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut to its storage rounding on spot_500", "[prototypes]") {
     const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", "spot", 500);
     const Case cases[] = {{"computed", &asset.computed, asset.computed.viewWithoutNormals()},
                           {"baked", &asset.baked, asset.baked.view()}};
     const std::vector<prototypes::Variant> variants = prototypes::standardVariants();
     const auto variant = std::find_if(variants.begin(), variants.end(),
-                                      [](const prototypes::Variant& v) { return v.name == "hpnj-g-sym-half-cadapt25-ktg-midg-fall"; });
+                                      [](const prototypes::Variant& v) { return v.name == "hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut"; });
     REQUIRE(variant != variants.end());
     for (const Case& c : cases) {
         INFO(c.regime);

@@ -196,13 +196,38 @@ TEST_CASE("Real assets: the kink over joined edges leaves out the edges the fold
         const NormalField field = NormalField::build(asset.computed.viewWithoutNormals(), {Method::Cubic, VertexWeighting::Angle, 180.0f});
         return suite::measureRealField(asset.computed, field, sample, 180.0f, 0);
     };
-    // teapot_499: 36 of its smooth edges are cut at folds; they carry most of the cubic's kink.
+    // teapot_499: 36 of its smooth edges (5%) are cut at folds; they still carry about half of the
+    // cubic's kink (kinkJoined 0.51 x kink), although the correction reaches them.
     const suite::RealFigures folded = figures("teapot", 499);
     CHECK(folded.unjoinedShare > 0.01);
-    CHECK(folded.kinkJoined < 0.5 * folded.kink);
+    CHECK(folded.kinkJoined < 0.6 * folded.kink);
     // spot_1000: no fold, every smooth edge joined: the same edges, the same figure.
     const suite::RealFigures whole = figures("spot", 1000);
     CHECK(whole.kinkJoined == whole.kink);
+}
+
+TEST_CASE("Real assets: across the edges the fold rule cut, the cubic's correction brings its kink below Phong's",
+          "[realasset][folds]") {
+    for (const auto& [name, size] : {std::pair{"teapot", 499}, std::pair{"armadillo", 500}}) {
+        INFO(name << "_" << size);
+        const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", name, size);
+        const Mesh& mesh = asset.computed;
+        auto build = [&](Method method) {
+            return NormalField::build(mesh.viewWithoutNormals(), {method, VertexWeighting::Angle, 180.0f});
+        };
+        const NormalField cubic = build(Method::Cubic), phong = build(Method::Phong);
+        std::vector<suite::EdgeSides> cut;  // smooth, not joined: the fold rule's cuts
+        for (const suite::EdgeSides& e : suite::smoothEdges(mesh, {}, 180.0f))
+            if (!suite::joins(cubic, e)) cut.push_back(e);
+        REQUIRE(cut.size() >= 10);
+        auto kink = [&](const NormalField& field) {
+            return suite::crossEdgeKink(mesh, cut, [&](std::uint32_t f, glm::vec2 b) { return field.evaluateNormal(f, b); });
+        };
+        const double cubicKink = kink(cubic), phongKink = kink(phong);
+        INFO("kink over " << cut.size() << " cut edges: cubic " << cubicKink << ", phong " << phongKink);
+        // 0.64 and 0.65 x Phong's; without the correction there 1.29 and 1.66 x (docs/method.md, 10).
+        CHECK(cubicKink < 0.8 * phongKink);
+    }
 }
 
 TEST_CASE("Held-out assets: decimated ones keep dense vertices, bunny_lowres lies near the dense bunny, baked normals are the dense ones",
