@@ -478,7 +478,7 @@ def load_real(path):
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
             for k in ("crease_deg", "mean_deg", "p95_deg", "p99_deg", "max_deg", "kink", "truth_kink", "c0_joined_deg",
-                      "unjoined_share", "ns_per_hit", "frame_residual", "bytes_per_face", "kink_joined"):
+                      "unjoined_share", "ns_per_hit", "frame_residual", "bytes_per_face", "kink_joined", "kink_fine"):
                 r[k] = float(r[k]) if r.get(k) not in (None, "") else float("nan")
             for k in ("faces", "hits", "clean", "far_side", "near_crease"):
                 r[k] = int(r[k])
@@ -509,25 +509,29 @@ def cubic_targets(rows, meshes):
     p99 <= PN's, kink <= 0.20 x Phong's."""
     lines = ["", "### Method::Cubic against the targets", "",
              "Ranges over the meshes of Cubic / PN (mean error, p99) and Cubic / Phong (kink), and on how many meshes",
-             "each target holds (mean <= 0.90 x PN; mean <= 1.00 x PN; p99 <= PN's; kink <= 0.20 x Phong's). The last two",
-             "columns, apart from the target: the kink over the smooth edges the fields join (both the same edges),",
-             "without those the fold rule cut (docs/method.md, section 2, \"Folds\"), where the field is not continuous.", "",
+             "each target holds (mean <= 0.90 x PN; mean <= 1.00 x PN; p99 <= PN's; kink <= 0.20 x Phong's). Apart from",
+             "the target, the kink two other ways: over the smooth edges the fields join (both the same edges), without",
+             "those the fold rule cut (docs/method.md, section 2, \"Folds\"), where the field is not continuous; and over",
+             "every smooth edge with a quarter of the difference step (docs/evaluation.md, 2.5, \"The step\"): where a",
+             "field's derivative is continuous across an edge, most of its kink at the full step is the difference's own",
+             "error, which falls 16-fold there, while a jump of the derivative (Phong's) stays.", "",
              "| vertex normals | mean / PN | p99 / PN | kink / Phong | mean <= 0.90 | mean <= 1.00 | p99 <= PN | kink <= 0.20 "
-             "| joined edges: kink / Phong | kink <= 0.20 |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| joined edges: kink / Phong | kink <= 0.20 | quarter step: kink / Phong | kink <= 0.20 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for regime, label in (("angle", "computed (angle)"), ("baked", "baked")):
         x = []
         for m in meshes:
             p, n, c = (real_pick(rows, m, regime, k) for k in ("phong", "pn", "cubic"))
             if p and n and c:
                 x.append((c["mean_deg"] / n["mean_deg"], c["p99_deg"] / n["p99_deg"], c["kink"] / p["kink"],
-                          c["kink_joined"] / p["kink_joined"]))
+                          c["kink_joined"] / p["kink_joined"], c["kink_fine"] / p["kink_fine"]))
         if not x:
             continue
         count = lambda test: f"{sum(1 for v in x if test(v))}/{len(x)}"  # noqa: E731
         lines.append(f"| {label} | {span([v[0] for v in x])} | {span([v[1] for v in x])} | {span([v[2] for v in x])} | "
                      f"{count(lambda v: v[0] <= 0.90)} | {count(lambda v: v[0] <= 1.0)} | {count(lambda v: v[1] <= 1.0)} | "
-                     f"{count(lambda v: v[2] <= 0.20)} | {span([v[3] for v in x])} | {count(lambda v: v[3] <= 0.20)} |")
+                     f"{count(lambda v: v[2] <= 0.20)} | {span([v[3] for v in x])} | {count(lambda v: v[3] <= 0.20)} | "
+                     f"{span([v[4] for v in x])} | {count(lambda v: v[4] <= 0.20)} |")
     return lines
 
 

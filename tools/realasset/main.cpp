@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     }
     std::fprintf(out, "family,mesh,faces,crease_deg,regime,method,hits,clean,far_side,near_crease,mean_deg,p95_deg,p99_deg,"
                       "max_deg,kink,truth_kink,c0_joined_deg,unjoined_share,worst_faces,ns_per_hit,frame_residual,bytes_per_face,set,"
-                      "kink_joined\n");
+                      "kink_joined,kink_fine\n");
     try {
         std::vector<suite::RealAssetFamily> families = suite::realAssetFamilies();
         for (suite::RealAssetFamily& family : suite::heldOutFamilies()) families.push_back(std::move(family));
@@ -96,13 +96,13 @@ int main(int argc, char** argv) {
                             std::snprintf(cell, sizeof cell, "%s%u:%.3g", worst.empty() ? "" : ";", face, error);
                             worst += cell;
                         }
-                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%zu,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%.4g,%.3g,%.4g,%s,%.6g\n",
+                        std::fprintf(out, "%s,%s,%zu,%g,%s,%s,%zu,%zu,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%s,%.4g,%.3g,%.4g,%s,%.6g,%.6g\n",
                                      family.name.c_str(), mesh.c_str(), m.triangles.size(), double(family.creaseDegrees),
                                      method == Method::Flat ? "any" : regime.name, suite::lowerName(method).c_str(),
                                      sample.hits.size(), sample.clean, sample.farSide, sample.nearCrease, r.mean, r.p95,
                                      r.p99, r.max, r.kink, truthKink[regime.baked ? 1 : 0], r.c0Joined, r.unjoinedShare,
                                      worst.c_str(), r.nsPerHit, residual,
-                                     double(field.memoryBytes()) / double(m.triangles.size()), family.folder.c_str(), r.kinkJoined);
+                                     double(field.memoryBytes()) / double(m.triangles.size()), family.folder.c_str(), r.kinkJoined, r.kinkFine);
                         std::fflush(out);
                     }
                 std::fprintf(stderr, "bsn-realasset: %s: %zu hits (%zu far side, %zu near a crease), frame residual %.2g, %.1f s\n",

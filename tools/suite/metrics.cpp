@@ -45,11 +45,11 @@ void edgeWeights(const Mesh& mesh, const EdgeSides& e, int s, double t, double i
 
 using Field = std::function<glm::dvec3(std::uint32_t, const double w[3])>;
 
-double kink(const Mesh& mesh, std::span<const EdgeSides> edges, const Field& field) {
+double kink(const Mesh& mesh, std::span<const EdgeSides> edges, const Field& field, double fraction) {
     double sum = 0.0;
     for (const EdgeSides& e : edges) {
         const double length = glm::length(corner(mesh, e.face[0], e.to[0]) - corner(mesh, e.face[0], e.from[0]));
-        const double step = 0.02 * length;
+        const double step = fraction * length;
         double edgeSum = 0.0;
         for (double t : {0.25, 0.5, 0.75}) {
             glm::dvec3 derivative(0.0);
@@ -236,13 +236,13 @@ double vertexSpread(const Mesh& mesh, std::span<const EdgeSides> edges, const Ev
     return worst;
 }
 
-double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate) {
-    return kink(mesh, edges, fieldOf(evaluate));
+double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate, double step) {
+    return kink(mesh, edges, fieldOf(evaluate), step);
 }
 
 double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges,
-                     const std::function<glm::dvec3(const glm::dvec3&)>& truth) {
-    return kink(mesh, edges, [&](std::uint32_t f, const double w[3]) { return truth(pointAt(mesh, f, w)); });
+                     const std::function<glm::dvec3(const glm::dvec3&)>& truth, double step) {
+    return kink(mesh, edges, [&](std::uint32_t f, const double w[3]) { return truth(pointAt(mesh, f, w)); }, step);
 }
 
 }  // namespace bsnormal::suite

@@ -91,14 +91,19 @@ double continuityJump(const Mesh& mesh, std::span<const EdgeSides> edges, const 
 /// 40), over vertices all of whose edges are smooth (docs/evaluation.md, section 2.4).
 double vertexSpread(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
 
+/// The kink's difference step, as a fraction of the edge's length (docs/evaluation.md, 2.5).
+inline constexpr double kKinkStep = 0.02;
+
 /// Mean over smooth edges of |dn/dw_1 + dn/dw_2| (radians per unit length): w_s is the unit
 /// vector in face s's plane perpendicular to the edge, pointing into the face; a field with a
 /// continuous derivative across the edge gives 0. Second-order one-sided differences just inside
-/// each face, at three points along the edge.
-double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate);
+/// each face, at three points along the edge, with steps of `step` times the edge's length (their
+/// error is of order step^2: docs/evaluation.md, 2.5, "The step").
+double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges, const Evaluator& evaluate,
+                     double step = kKinkStep);
 
 /// The same kink measured on the truth itself (the closest-point normal of the flat mesh's points).
 double crossEdgeKink(const Mesh& mesh, std::span<const EdgeSides> edges,
-                     const std::function<glm::dvec3(const glm::dvec3&)>& truth);
+                     const std::function<glm::dvec3(const glm::dvec3&)>& truth, double step = kKinkStep);
 
 }  // namespace bsnormal::suite

@@ -98,6 +98,7 @@ struct RealFigures {
     double mean = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;  ///< degrees, clean hits
     double kink = 0.0;                                  ///< docs/evaluation.md 2.5, edges smooth at the crease angle
     double kinkJoined = 0.0;  ///< the same over those of them the field joins (no fold-detached corner's)
+    double kinkFine = 0.0;    ///< kink with a quarter of its difference step (docs/evaluation.md 2.5, "The step")
     double c0Joined = 0.0;      ///< largest C0 gap (degrees) over the edges the field joins
     double unjoinedShare = 0.0; ///< share of consistent manifold edges the field does not join
     std::vector<std::pair<std::uint32_t, double>> worstFaces;  ///< (face, mean clean error), worst first

@@ -389,6 +389,30 @@ TEST_CASE("Metrics: the kink adds the two one-sided derivatives: a V-shaped fiel
     CHECK(smooth < 1e-5);
 }
 
+TEST_CASE("Metrics: the kink's own error falls with the step squared: a field C2 across the edge but not C3 shows 16 times "
+          "less at a quarter of the step, a true kink the same",
+          "[metrics]") {
+    const Mesh mesh = hinge(0.0);
+    const auto edges = suite::smoothEdges(mesh, {}, 180.0f);
+    // (x^3, 0, 1) on face 1's side, +z on face 0's: value, slope and curvature meet at the edge, so
+    // a perfect estimate is 0; the difference gives (4 h^3 - 8 h^3) / 2h = -2 h^2 (in x; the
+    // normalization's part is of order h^5), each point alike.
+    const auto cubicSide = [](const glm::dvec3& p) { return glm::dvec3(p.x > 0.0 ? p.x * p.x * p.x : 0.0, 0.0, 1.0); };
+    for (double step : {suite::kKinkStep, suite::kKinkStep / 4.0}) {
+        INFO("step " << step);
+        CHECK_THAT(suite::crossEdgeKink(mesh, edges, cubicSide, step), WithinRel(2.0 * step * step, 1e-6));
+    }
+    // A true jump of the derivative (k = 1 on one side, 0 on the other) is the same at either step,
+    // to the difference's (kh)^2 / 3.
+    const auto oneSided = [](const glm::dvec3& p) {
+        return p.x <= 0.0 ? glm::dvec3(0, 0, 1) : glm::dvec3(std::sin(p.x), 0.0, std::cos(p.x));
+    };
+    const double coarse = suite::crossEdgeKink(mesh, edges, oneSided);
+    const double fine = suite::crossEdgeKink(mesh, edges, oneSided, suite::kKinkStep / 4.0);
+    CHECK_THAT(coarse, WithinRel(1.0, 1.4e-4));
+    CHECK_THAT(fine, WithinRel(1.0, 1e-5));
+}
+
 TEST_CASE("Metrics: the kink is taken straight into each face, so a field that varies only along the edge has none",
           "[metrics]") {
     // n = (0, sin 2y, cos 2y) turns along the edge (the y axis) only. Moving towards face 0's third
