@@ -531,8 +531,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         return q;
     };
 
-    // The correction (docs/method.md, "The cubic method"): per joined edge, both faces take the
-    // average of their two cross derivatives; V = (face height) x (the change face f needs).
+    // The correction (docs/method.md, "The cubic method"): per joined or cut edge, both faces take
+    // the average of their two cross derivatives; V = (face height) x (the change face f needs).
     // The kink target: the sum of the two cross derivatives that the ends' fitted maps give for
     // u_f + u_g (the faces fold, so the truth's sum is not zero), gated; per half-edge, its ends'.
     struct Kink {
@@ -566,8 +566,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         const int k = int(c % 3);
         return glm::normalize(glm::cross(geometry.normal[c / 3], p[(k + 1) % 3] - p[k]));
     };
-    // Joined edge c (its lower half-edge), cg: its two half-edges' derivatives, where the pass
-    // below left them, turned into their V (zero where a side has none). g's derivatives at t
+    // Joined or cut edge c (its lower half-edge), cg: its two half-edges' derivatives, where the
+    // passes below left them, turned into their V (zero where a side has none). g's derivatives at t
     // along f's direction of the edge are its own at 1 - t (exact for 0, 1/2 and 1): g runs the
     // edge the other way.
     auto finishEdge = [&](std::size_t c, std::size_t cg) {
@@ -592,8 +592,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
         if (heightF > 0.0 && side(kinkF, df, dg, heightF, v)) std::copy(v, v + 3, atC);
         if (!(heightG > 0.0)) return;
         // g's side, in g's direction. Its ends are f's the other way round, and in the same
-        // groups (a joined edge's ends have one normal) unless two fans' normals differ only in
-        // the sign of a zero: then its kink is f's reversed, the same bits.
+        // groups (a joined edge's ends have one normal; a cut edge's never do) unless two fans'
+        // normals differ only in the sign of a zero: then its kink is f's reversed, the same bits.
         const bool sameGroups = groupOf(c) == groupOf(nextCorner(std::uint32_t(cg))) &&
                                 groupOf(nextCorner(std::uint32_t(c))) == groupOf(cg);
         const Kink kinkG = sameGroups ? Kink{kinkF.weight, kinkF.atEnd, kinkF.atStart} : kinkAlong(cg, ug + uf);
@@ -610,7 +610,8 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     };
     // The correction's array holds, per joined half-edge, first its own face's derivative across
     // it at t = 0, 1/2, 1 along it (each face's cubic made once, not again for each neighbour),
-    // then its V; every element is written (no fill). One pass over the faces, block by block:
+    // then its V; every element is written (no fill), zeros on the other half-edges (the cut
+    // edges' pass below overwrites theirs). One pass over the faces, block by block:
     // an edge whose two faces are in one block is finished by the later of them (the other's
     // derivatives still in cache), the others after all blocks. Which edges wait depends on the
     // blocks, but each is computed the same way: the same bits for any thread count.
@@ -647,7 +648,9 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
     });
     // The cut edges (docs/method.md, section 10, "Cut edges"): the same correction, so both faces'
     // cross derivatives meet although their normals differ at an end. Rare: each edge on its own,
-    // its two faces' cubics made again.
+    // its two faces' cubics made again, in chunks of 64 edges (each costs thousands of
+    // instructions: even a few hundred are spread over the threads).
+    constexpr std::size_t kCutEdgeGrain = 64;
     forEachChunk(threads, edges.cut.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t i = begin; i < end; ++i) {
             for (const std::uint32_t c : edges.cut[i]) {
@@ -658,7 +661,7 @@ CubicControls computeCubicControls(std::span<const glm::vec3> positions, std::sp
             }
             finishEdge(edges.cut[i][0], edges.cut[i][1]);
         }
-    });
+    }, kCutEdgeGrain);
     return out;
 }
 

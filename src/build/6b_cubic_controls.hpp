@@ -54,7 +54,9 @@ struct CubicEdges {
     /// non-degenerate and at most the crease angle apart, but a normal differs at an end (the
     /// fold rule of step 5 cut the edge, or a cancelled fan split). Each as its two half-edges,
     /// the lower first, in the topology's edge order. They get the correction too (docs/method.md,
-    /// section 10, "Cut edges"); rare (none on a mesh without folds).
+    /// section 10, "Cut edges"); rare (none on a mesh without folds). An edge with a third,
+    /// degenerate face is non-manifold to the fans (isSmoothEdge) and is never cut, though it
+    /// may be joined (degenerate faces do not count there).
     std::vector<std::array<std::uint32_t, 2>> cut;
 };
 

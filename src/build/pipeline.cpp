@@ -101,7 +101,7 @@ std::unique_ptr<FieldStorage> buildValidated(const MeshView& caller, const Optio
     if (options.method == Method::BSpline && !prepared) firstBuilt = firstHalfEdgeOfEdges(topology, threads);
     const std::span<const std::uint32_t> firstHalfEdge = prepared ? prepared->firstHalfEdge : firstBuilt;
     if (options.method == Method::Cubic) {
-        // The cubic's controls and corrections need the faces across each joined edge, and nothing
+        // The cubic's controls and corrections need the faces across each joined and cut edge, and nothing
         // else of the topology: it is freed before their arrays; the faces' areas and the fans'
         // vertices (6b's last) before the records'.
         CubicEdges edges = findCubicEdges(mesh.triangles, fans, geometry, topology, crease, threads);

@@ -140,11 +140,30 @@ TEST_CASE("Cubic controls: the edges the fold rule cut are found, unjoined and s
         }
     }
     CHECK(atTheFold == 2);
-    // The cut edges' pass runs in chunks: the same bits on any thread count.
-    for (const unsigned threads : {2u, 3u}) {
+}
+
+TEST_CASE("Cubic controls: the cut edges and their corrections are the same bits on threads 1, 2, 3 and 8", "[parallel][folds]") {
+    // 24 copies of armadillo_500 (30 cut edges each, computed normals), side by side, shuffled
+    // together: enough edges for the topology's loop and the cut edges' pass to run in several
+    // chunks, with the cut edges spread over all of them.
+    const std::filesystem::path dir = BSNORMAL_TEST_REALASSETS;
+    REQUIRE(std::filesystem::is_directory(dir));
+    const Mesh armadillo = loadMesh(dir / "armadillo_500.obj", {.keepNormals = false});
+    Mesh copies;
+    for (std::uint32_t i = 0; i < 24; ++i) {
+        const auto base = std::uint32_t(copies.positions.size());
+        for (const glm::vec3& p : armadillo.positions) copies.positions.push_back(p + glm::vec3(2.0f * float(i), 0.0f, 0.0f));
+        for (const glm::uvec3& t : armadillo.triangles) copies.triangles.push_back(t + base);
+    }
+    const Mesh mesh = test::shuffled(copies, 7);
+    const Step6b reference = run(mesh, 180.0, 1);
+    REQUIRE(reference.edges.cut.size() >= 24 * 20);
+    for (const unsigned threads : {2u, 3u, 8u}) {
         INFO("threads " << threads);
-        const Step6b other = run(spot, 180.0, threads);
-        CHECK(other.edges.cut == edges.cut);
+        const Step6b other = run(mesh, 180.0, threads);
+        CHECK(other.edges.cut == reference.edges.cut);
+        CHECK(sameBits(other.edges.joined, reference.edges.joined));
         CHECK(sameBits(other.controls.correction, reference.controls.correction));
+        CHECK(sameBits(other.controls.edgePairs, reference.controls.edgePairs));
     }
 }

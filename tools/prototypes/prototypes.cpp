@@ -337,7 +337,7 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         probe.fit.symmetric = true;
         probe.fit.affine = true;
         probe.fit.constantAlpha = 1.0;
-        const PrototypeField pre(mesh, corners, probe);
+        const PrototypeField pre(mesh, corners, probe, creaseDegrees);
         bump_.assign(3 * faceCount, glm::dvec3(0.0));
         bumpRadius2_.assign(3 * faceCount, 0.0);
         for (std::uint32_t f = 0; f < faceCount; ++f)
@@ -788,7 +788,8 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         P.c[9] = (m[0] + m[1] + m[2]) / 3.0;
         return P;
     };
-    // The correction: per joined edge, the change of cross derivative each face needs.
+    // The correction: per joined edge (and, with correctCutEdges, per cut edge), the change of
+    // cross derivative each face needs.
     if (variant.correction != Correction::None) {
         for (std::uint32_t f = 0; f < faceCount; ++f) {
             Face& F = faces_[f];

@@ -142,7 +142,8 @@ struct FitOptions {
     /// consistently wound, the faces at most the crease angle apart; key cut; the library's since
     /// docs/prototypes.md, section 9). With it, cutNormalized: average the normalized field's
     /// cross derivatives there instead, each side projected into its own value's tangent plane
-    /// (key cutn).
+    /// (key cutn; only with kinkTarget != 0, where it replaces the whole change of that branch,
+    /// reliability weights and crossTowardPN included).
     bool correctCutEdges = false;
     bool cutNormalized = false;
     /// With alphaGate > 0: alpha = alphaLow + (constantAlpha - alphaLow) gate(rho_g, alphaGate)
@@ -179,7 +180,7 @@ std::optional<Variant> parseVariant(const std::string& name);
 /// `creaseDegrees` the crease angle it was built with (which edges are smooth).
 class PrototypeField {
 public:
-    PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant, double creaseDegrees = 180.0);
+    PrototypeField(const Mesh& mesh, const NormalField& corners, const Variant& variant, double creaseDegrees);
 
     /// The unit normal at barycentric (u, v) of `face` (weights 1 - u - v, u, v), with the
     /// library's hemisphere rule (a blend below the face is lifted into its plane).

@@ -178,7 +178,7 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     const std::vector<EdgeSides> smooth = smoothEdges(mesh, {}, creaseDegrees);
     r.kink = crossEdgeKink(mesh, smooth, evaluate);
     // Apart: the smooth edges the field joins, without those the fold rule cut (docs/method.md,
-    // section 2, "Folds"), where the field is not continuous and its derivatives disagree most.
+    // section 2, "Folds"), where the field is not continuous and much of the cubic's kink is.
     r.kinkJoined = crossEdgeKink(mesh, joinedEdges(smooth, field), evaluate);
     // The same edges with a quarter of the step: the difference's own error falls 16-fold, which
     // shows how much of a figure is the derivative's jump and how much the estimate's error.

@@ -53,7 +53,7 @@ TEST_CASE("Prototypes on spot_500: corners, C0 on joined edges, PN equals the li
 
         for (const prototypes::Variant& v : prototypes::standardVariants()) {
             INFO(c.regime << " " << v.name);
-            const prototypes::PrototypeField field(mesh, libPN, v);
+            const prototypes::PrototypeField field(mesh, libPN, v, 180.0);
 
             // The corners: the vertex normal (where it is above the face: else the hemisphere rule lifts it).
             double corner = 0.0;
@@ -94,7 +94,7 @@ TEST_CASE("The averaging correction gives both faces of an edge opposite cross d
     const NormalField libPN = NormalField::build(mesh.viewWithoutNormals(), {Method::PN, VertexWeighting::Angle, 180.0f});
     const std::vector<suite::EdgeSides> edges = suite::smoothEdges(mesh, {}, 180.0f);
     auto kink = [&](const prototypes::Variant& v) {
-        const prototypes::PrototypeField field(mesh, libPN, v);
+        const prototypes::PrototypeField field(mesh, libPN, v, 180.0);
         return suite::crossEdgeKink(mesh, edges, [&](std::uint32_t f, glm::vec2 b) {
             return glm::vec3(field.evaluate(f, glm::dvec2(b)));
         });
@@ -105,8 +105,12 @@ TEST_CASE("The averaging correction gives both faces of an edge opposite cross d
     CHECK(pnG < 0.25 * pn);
 }
 
-TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut to its storage rounding on spot_500", "[prototypes]") {
-    const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", "spot", 500);
+TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut to its storage rounding on spot_500 and "
+          "teapot_499 (36 cut edges)",
+          "[prototypes]") {
+  for (const auto& [name, size] : {std::pair{"spot", 500}, std::pair{"teapot", 499}}) {
+    INFO(name << "_" << size);
+    const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", name, size);
     const Case cases[] = {{"computed", &asset.computed, asset.computed.viewWithoutNormals()},
                           {"baked", &asset.baked, asset.baked.view()}};
     const std::vector<prototypes::Variant> variants = prototypes::standardVariants();
@@ -116,7 +120,7 @@ TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall
     for (const Case& c : cases) {
         INFO(c.regime);
         const NormalField cubic = NormalField::build(c.view, {Method::Cubic, VertexWeighting::Angle, 180.0f});
-        const prototypes::PrototypeField field(*c.mesh, cubic, *variant);
+        const prototypes::PrototypeField field(*c.mesh, cubic, *variant, 180.0);
         // The library keeps the edge controls as int16 with one scale per mesh, the correction as
         // int16 with one power-of-two scale per face, the centre rule's fade as 8 bits, and
         // evaluates in float (measured: at most 0.024 degrees apart, 0.001 on average).
@@ -132,6 +136,7 @@ TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall
         CHECK(worst < 0.05);
         CHECK(sum / double(hits.size()) < 0.003);
     }
+  }
 }
 
 namespace {
@@ -145,7 +150,7 @@ glm::dvec3 pnMidEdge(const glm::dvec3& pi, const glm::dvec3& ni, const glm::dvec
 // The largest distance, over every face's three edges, between the prototype's unnormalized field
 // at the edge's midpoint and PN's there, (n_i + 2 m_ij + n_j) / 4.
 double largestMidpointGap(const Mesh& mesh, const NormalField& corners, const prototypes::Variant& v) {
-    const prototypes::PrototypeField field(mesh, corners, v);
+    const prototypes::PrototypeField field(mesh, corners, v, 180.0);
     double worst = 0.0;
     for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
         for (int k = 0; k < 3; ++k) {
@@ -186,7 +191,7 @@ TEST_CASE("Method::Cubic is at most PN's mean error where PN's mid-edge normal i
         auto mean = [&](const suite::Evaluator& e) { return suite::angularError(hits, e, truths).mean; };
         const NormalField pn = NormalField::build(s.mesh.view(), {Method::PN, VertexWeighting::Angle, 180.0f});
         const NormalField cubic = NormalField::build(s.mesh.view(), {Method::Cubic, VertexWeighting::Angle, 180.0f});
-        const prototypes::PrototypeField old(s.mesh, pn, *before);
+        const prototypes::PrototypeField old(s.mesh, pn, *before, 180.0);
         const double pnMean = mean([&](std::uint32_t f, glm::vec2 b) { return pn.evaluateNormal(f, b); });
         const double cubicMean = mean([&](std::uint32_t f, glm::vec2 b) { return cubic.evaluateNormal(f, b); });
         const double oldMean = mean([&](std::uint32_t f, glm::vec2 b) { return glm::vec3(old.evaluate(f, glm::dvec2(b))); });
