@@ -211,6 +211,10 @@ std::optional<Variant> parseVariant(const std::string& name) {
         else if (key == "smooth") v.fit.smoothJacobian = x;
         else if (key == "cut") v.fit.correctCutEdges = x != 0.0;
         else if (key == "cutn") v.fit.cutNormalized = x != 0.0;
+        else if (key == "foldlo") v.fit.foldDegrees[0] = x;
+        else if (key == "foldhi") v.fit.foldDegrees[1] = x;
+        else if (key == "foldn") v.fit.foldByNormals = x != 0.0;
+        else if (key == "foldc") v.fit.foldGuardsCorrection = x != 0.0;
         else if (key == "agr") v.fit.alphaGate = x;
         else if (key == "cpn") v.fit.centreTowardPN = x;
         else if (key == "xpn") v.fit.crossTowardPN = x;

@@ -56,7 +56,8 @@ struct FitOptions {
     /// derivative (a = 0) and gets no correction; below foldDegrees[0] nothing changes; between,
     /// a and the correction fade linearly in the angle. The fold angle is the dihedral angle
     /// (foldByNormals false) or the largest angle between an end's vertex normal and either face's
-    /// normal (true). foldDegrees[1] <= 0: no guard.
+    /// normal (true). foldDegrees[1] <= 0: no guard. Keys foldlo, foldhi, foldn and foldc
+    /// (foldGuardsCorrection; docs/prototypes.md, section 9).
     double foldDegrees[2] = {0.0, 0.0};
     bool foldByNormals = false;
     bool foldGuardsBlend = true;       ///< the guard sets a (toward PN's edge derivative)
