@@ -114,7 +114,8 @@ glm::dvec3 partial(const Cubic& f, const PartialTerms& terms) {
 struct WeightGradients {
     glm::dvec3 g[3];
 };
-WeightGradients weightGradients(const glm::dvec3 p[3], const glm::dvec3& n) {
+// Inlined: the correction's face loop is its hot caller (the cut edges' pass its other).
+[[gnu::always_inline]] inline WeightGradients weightGradients(const glm::dvec3 p[3], const glm::dvec3& n) {
     const double twiceArea = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
     WeightGradients out;
     for (int a = 0; a < 3; ++a) out.g[a] = glm::cross(n, p[(a + 2) % 3] - p[(a + 1) % 3]) / twiceArea;
