@@ -196,7 +196,10 @@ glm::dvec3 cubicCentreControl(const glm::dvec3 n[3], const glm::dvec3 edge[6], d
 
 CubicEdges findCubicEdges(std::span<const glm::uvec3> triangles, const Fans& fans, const FaceGeometry& geometry,
                           const EdgeTopology& topology, double creaseAngleRadians, unsigned threads) {
-    auto normal = [&](std::size_t corner) { return cubicCornerNormal(fans, corner); };
+    // Two corners of one fan have its normal; corners of two fans compare their rounded normals.
+    auto sameNormal = [&](std::uint32_t c, std::uint32_t d) {
+        return fans.fanOfCorner[c] == fans.fanOfCorner[d] || cubicCornerNormal(fans, c) == cubicCornerNormal(fans, d);
+    };
     // The other half-edge of a manifold, consistently wound edge; joined: both faces have the same
     // normal at both of its ends (the edges the field is continuous across). Degenerate faces
     // do not count: one on an edge would otherwise cut the join of the two faces that shade.
@@ -216,7 +219,7 @@ CubicEdges findCubicEdges(std::span<const glm::uvec3> triangles, const Fans& fan
             if (vertexAt(triangles, a) != vertexAt(triangles, nextCorner(b)) ||
                 vertexAt(triangles, nextCorner(a)) != vertexAt(triangles, b))
                 continue;
-            if (normal(a) != normal(nextCorner(b)) || normal(nextCorner(a)) != normal(b)) {
+            if (!sameNormal(a, nextCorner(b)) || !sameNormal(nextCorner(a), b)) {
                 if (isSmoothEdge(topology, e, triangles, geometry, creaseAngleRadians))
                     cut[chunk].push_back({std::min(a, b), std::max(a, b)});
                 continue;
