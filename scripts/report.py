@@ -514,7 +514,7 @@ def cubic_targets(rows, meshes):
              "those the fold rule cut (docs/method.md, section 2, \"Folds\"), where the field is not continuous; and over",
              "every smooth edge with a quarter of the difference step (docs/evaluation.md, 2.5, \"The step\"): where a",
              "field's derivative is continuous across an edge, most of its kink at the full step is the difference's own",
-             "error, which falls 16-fold there, while a jump of the derivative (Phong's) stays.", "",
+             "error, of the order of the step squared, while a jump of the derivative (Phong's) stays.", "",
              "| vertex normals | mean / PN | p99 / PN | kink / Phong | mean <= 0.90 | mean <= 1.00 | p99 <= PN | kink <= 0.20 "
              "| joined edges: kink / Phong | kink <= 0.20 | quarter step: kink / Phong | kink <= 0.20 |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
