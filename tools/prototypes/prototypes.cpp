@@ -238,6 +238,11 @@ namespace {
 
 // PN's mid-edge normal (Vlachos et al. 2001): the average normal reflected in the plane
 // perpendicular to the chord, normalized; the plain average, then n_i, when that vanishes.
+// The angle between two directions, in degrees (atan2: accurate at small angles too).
+double degreesApart(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
+}
+
 glm::dvec3 midEdgeNormal(const glm::dvec3& pi, const glm::dvec3& ni, const glm::dvec3& pj, const glm::dvec3& nj) {
     const glm::dvec3 chord = pj - pi, sum = ni + nj;
     const double c2 = glm::dot(chord, chord);
@@ -387,17 +392,14 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
         if (o.foldDegrees[1] <= 0.0) return 1.0;
         const auto [g, kg] = across(f, k);
         const Face& F = faces_[f];
-        auto angle = [](const glm::dvec3& a, const glm::dvec3& b) {
-            return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979323846;
-        };
         double fold = 0.0;
         if (!o.foldByNormals) {
-            fold = g < 0 ? 0.0 : angle(F.normal, faces_[std::size_t(g)].normal);
+            fold = g < 0 ? 0.0 : degreesApart(F.normal, faces_[std::size_t(g)].normal);
         } else {
-            for (int end : {k, (k + 1) % 3}) fold = std::max(fold, angle(F.n[end], F.normal));
+            for (int end : {k, (k + 1) % 3}) fold = std::max(fold, degreesApart(F.n[end], F.normal));
             if (g >= 0) {
                 const Face& G = faces_[std::size_t(g)];
-                for (int end : {kg, (kg + 1) % 3}) fold = std::max(fold, angle(G.n[end], G.normal));
+                for (int end : {kg, (kg + 1) % 3}) fold = std::max(fold, degreesApart(G.n[end], G.normal));
             }
         }
         return std::clamp((o.foldDegrees[1] - fold) / (o.foldDegrees[1] - o.foldDegrees[0]), 0.0, 1.0);
@@ -804,15 +806,10 @@ PrototypeField::PrototypeField(const Mesh& mesh, const NormalField& corners, con
                 if (g < 0 && variant.fit.correctCutEdges) {
                     // A cut edge: smooth at the crease angle, but not joined.
                     const auto [h, kh] = across(f, k);
-                    if (h >= 0) {
-                        const glm::dvec3& a = F.normal;
-                        const glm::dvec3& b = faces_[std::size_t(h)].normal;
-                        const double deg = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / std::numbers::pi;
-                        if (deg <= creaseDegrees) {
-                            g = h;
-                            kg = kh;
-                            cut = true;
-                        }
+                    if (h >= 0 && degreesApart(F.normal, faces_[std::size_t(h)].normal) <= creaseDegrees) {
+                        g = h;
+                        kg = kh;
+                        cut = true;
                     }
                 }
                 if (g < 0) continue;

@@ -180,8 +180,8 @@ RealFigures measureRealField(const Mesh& mesh, const NormalField& field, const R
     // Apart: the smooth edges the field joins, without those the fold rule cut (docs/method.md,
     // section 2, "Folds"), where the field is not continuous and much of the cubic's kink is.
     r.kinkJoined = crossEdgeKink(mesh, joinedEdges(smooth, field), evaluate);
-    // The same edges with a quarter of the step: the difference's own error falls 16-fold, which
-    // shows how much of a figure is the derivative's jump and how much the estimate's error.
+    // The same edges with a quarter of the step: the difference's own error, of order step^2, falls
+    // where a jump of the derivative stays, which shows how much of a figure is which.
     r.kinkFine = crossEdgeKink(mesh, smooth, evaluate, kKinkStep / 4.0);
 
     // Continuity over the edges the field joins: both faces give the same vertex normal at both ends.
