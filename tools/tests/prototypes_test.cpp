@@ -108,35 +108,35 @@ TEST_CASE("The averaging correction gives both faces of an edge opposite cross d
 TEST_CASE("Method::Cubic is the prototype hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut to its storage rounding on spot_500 and "
           "teapot_499 (36 cut edges)",
           "[prototypes]") {
-  for (const auto& [name, size] : {std::pair{"spot", 500}, std::pair{"teapot", 499}}) {
-    INFO(name << "_" << size);
-    const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", name, size);
-    const Case cases[] = {{"computed", &asset.computed, asset.computed.viewWithoutNormals()},
-                          {"baked", &asset.baked, asset.baked.view()}};
     const std::vector<prototypes::Variant> variants = prototypes::standardVariants();
     const auto variant = std::find_if(variants.begin(), variants.end(),
                                       [](const prototypes::Variant& v) { return v.name == "hpnj-g-sym-half-cadapt25-ktg-midg-fall-cut"; });
     REQUIRE(variant != variants.end());
-    for (const Case& c : cases) {
-        INFO(c.regime);
-        const NormalField cubic = NormalField::build(c.view, {Method::Cubic, VertexWeighting::Angle, 180.0f});
-        const prototypes::PrototypeField field(*c.mesh, cubic, *variant, 180.0);
-        // The library keeps the edge controls as int16 with one scale per mesh, the correction as
-        // int16 with one power-of-two scale per face, the centre rule's fade as 8 bits, and
-        // evaluates in float (measured: at most 0.024 degrees apart, 0.001 on average).
-        double worst = 0.0, sum = 0.0;
-        const std::vector<Hit> hits = suite::uniformFaceHits(c.mesh->triangles.size(), 20000, 11);
-        for (const Hit& h : hits) {
-            const double d = degreesBetween(field.evaluate(h.face, glm::dvec2(h.barycentric)),
-                                            glm::dvec3(cubic.evaluateNormal(h.face, h.barycentric)));
-            worst = std::max(worst, d);
-            sum += d;
+    for (const auto& [name, size] : {std::pair{"spot", 500}, std::pair{"teapot", 499}}) {
+        INFO(name << "_" << size);
+        const suite::CoarseAsset asset = suite::loadCoarseAsset(kData / "realasset", name, size);
+        const Case cases[] = {{"computed", &asset.computed, asset.computed.viewWithoutNormals()},
+                              {"baked", &asset.baked, asset.baked.view()}};
+        for (const Case& c : cases) {
+            INFO(c.regime);
+            const NormalField cubic = NormalField::build(c.view, {Method::Cubic, VertexWeighting::Angle, 180.0f});
+            const prototypes::PrototypeField field(*c.mesh, cubic, *variant, 180.0);
+            // The library keeps the edge controls as int16 with one scale per mesh, the correction as
+            // int16 with one power-of-two scale per face, the centre rule's fade as 8 bits, and
+            // evaluates in float (measured: at most 0.024 degrees apart, 0.001 on average).
+            double worst = 0.0, sum = 0.0;
+            const std::vector<Hit> hits = suite::uniformFaceHits(c.mesh->triangles.size(), 20000, 11);
+            for (const Hit& h : hits) {
+                const double d = degreesBetween(field.evaluate(h.face, glm::dvec2(h.barycentric)),
+                                                glm::dvec3(cubic.evaluateNormal(h.face, h.barycentric)));
+                worst = std::max(worst, d);
+                sum += d;
+            }
+            INFO("largest difference " << worst << " degrees, mean " << sum / double(hits.size()));
+            CHECK(worst < 0.05);
+            CHECK(sum / double(hits.size()) < 0.003);
         }
-        INFO("largest difference " << worst << " degrees, mean " << sum / double(hits.size()));
-        CHECK(worst < 0.05);
-        CHECK(sum / double(hits.size()) < 0.003);
     }
-  }
 }
 
 namespace {
