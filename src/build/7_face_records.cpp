@@ -5,6 +5,7 @@
 
 #include <bsnormal/error.hpp>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -85,30 +86,49 @@ double blossom(BernsteinCubic c, const glm::dvec3 (&q)[3]) {
     return c[0][0];
 }
 
-// Whether a Cubic face's blend keeps at least kSafeMargin along the face normal on the whole
-// triangle: `along`, its cubic part's component in Bernstein form, less the correction's largest
-// drop. The correction is sum_k omega_k lambda_k V_k(t_k) with |V_k(t) . n| <= drop[k] (5/4 of
-// edge k's largest stored value along n: the quadratic through V(0), V(1/2), V(1) overshoots by at
-// most that on [0, 1]) and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 1]
-// (cubicCorrectionFalloff), so lambda_k <= w_{k+2} and the bounds below, made for w_{k+2}, hold.
-// Its weights omega_k sum to 1, so it drops by at most max_k lambda_k drop[k], and
-// sum_k omega_k lambda_k <= 1/3 bounds it by max drop / 3 (docs/method.md, section 10,
-// "Hemisphere"). Tested on the whole triangle first, then on 4, 16 and 64 equal parts, each
-// part's Bernstein coefficients being blossoms at its corners (De Casteljau subdivision; Farin,
-// "Curves and Surfaces for CAGD", triangular Bezier patches): by the convex hull property the
-// lowest coefficient bounds the cubic there, tighter the smaller the part.
-bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
-    const double anyDrop = std::max({drop[0], drop[1], drop[2]}) / 3.0;
-    // The least the cubic part must keep on a part whose corners' lambda_k are at most lambdaMax[k].
-    auto floorOn = [&](const double (&lambdaMax)[3]) {
-        double correction = 0.0;
-        for (int k = 0; k < 3; ++k) correction = std::max(correction, lambdaMax[k] * drop[k]);
-        return kSafeMargin + std::min(anyDrop, correction);
+// The least on [lo, hi] (within [0, 1]) of the quadratic through (0, v[0]), (1/2, v[1]), (1, v[2]).
+double lowestOn(const double (&v)[3], double lo, double hi) {
+    const double b = 4.0 * v[1] - 3.0 * v[0] - v[2], c = 2.0 * (v[0] + v[2]) - 4.0 * v[1];  // v0 + b t + c t^2
+    auto at = [&](double t) { return v[0] + t * (b + t * c); };
+    double lowest = std::min(at(lo), at(hi));
+    if (c > 0.0 && -b > 2.0 * c * lo && -b < 2.0 * c * hi) lowest = std::min(lowest, v[0] - b * b / (4.0 * c));  // vertex inside
+    return lowest;
+}
+
+// Whether a Cubic face's blend keeps at least kSafeMargin along the face normal n on the whole
+// triangle: `along`, its cubic part's component in Bernstein form, less the most the correction
+// can take away. The correction is sum_k omega_k lambda_k V_k(t_k), V_k the quadratic through its
+// stored values at t = 0, 1/2, 1, whose components along n are `correction[k]`; omega_k >= 0 sum
+// to 1, and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 1] (cubicCorrectionFalloff), so
+// 0 <= lambda_k <= w_{k+2}. On a part of the triangle where t_k stays in [lo, hi] (t_k =
+// w_{k+1} / (w_k + w_{k+1}) is a ratio of linear functions: it is extreme at the part's corners),
+// edge k takes away at most drop_k = max(0, -least of V_k . n on [lo, hi]) times omega_k lambda_k,
+// which is at most w_{k+2}; sum_k omega_k lambda_k <= 1/3 bounds the sum by max drop / 3; and with
+// (p, q, r) = (w_k, w_{k+1}, w_{k+2}), omega_k lambda_k <= p^2 q^2 r / (q^2 r^2 + r^2 p^2) <=
+// p q / (2 r) bounds it by sum_k drop_k p q / (2 r) where r > 0: small near the corners, where the
+// other two bounds are not (docs/method.md, section 10, "Hemisphere"). Tested on the whole
+// triangle first, then on 4, 16 and 64 equal parts, each part's Bernstein coefficients being
+// blossoms at its corners (De Casteljau subdivision; Farin, "Curves and Surfaces for CAGD",
+// triangular Bezier patches): by the convex hull property the lowest coefficient bounds the cubic
+// there, tighter the smaller the part.
+bool cubicStaysAbove(const BernsteinCubic& along, const double (&correction)[3][3]) {
+    // The least the cubic part must keep where the weights lie within [least, largest] and t_k
+    // within [tLow[k], tHigh[k]].
+    auto floorOn = [&](const glm::dvec3& least, const glm::dvec3& largest, const double (&tLow)[3], const double (&tHigh)[3]) {
+        double anyDrop = 0.0, byLambda = 0.0, byCorners = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const int l = (k + 1) % 3, m = (k + 2) % 3;
+            const double drop = std::max(0.0, -lowestOn(correction[k], tLow[k], tHigh[k]));
+            anyDrop = std::max(anyDrop, drop / 3.0);
+            byLambda = std::max(byLambda, largest[m] * drop);
+            byCorners += drop * (least[m] > 0.0 ? std::min(largest[m], largest[k] * largest[l] / (2.0 * least[m])) : largest[m]);
+        }
+        return kSafeMargin + std::min({anyDrop, byLambda, byCorners});
     };
     // The whole triangle first, where the blossoms at its corners are the coefficients themselves
     // (each de Casteljau step at a unit weight vector picks one coefficient, exactly): most faces
     // pass here, at a tenth of the blossoms' cost. Not finite: the blossoms decide, as before.
-    const double wholeFloor = floorOn({1.0, 1.0, 1.0});
+    const double wholeFloor = floorOn(glm::dvec3(0.0), glm::dvec3(1.0), {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
     bool finiteCoefficients = true, wholeAbove = true;
     for (int i = 0; i <= 3; ++i)
         for (int j = 0; i + j <= 3; ++j) {
@@ -116,11 +136,25 @@ bool cubicStaysAbove(const BernsteinCubic& along, const double (&drop)[3]) {
             wholeAbove = wholeAbove && !(along[i][j] < wholeFloor);
         }
     if (finiteCoefficients && wholeAbove) return true;
+    // At a corner the blend is the corner's normal (the correction vanishes there): one below the
+    // margin decides at once, before any part is tried.
+    if (!(std::min({along[3][0], along[0][3], along[0][0]}) >= kSafeMargin)) return false;
     auto partStaysAbove = [&](const glm::dvec3 (&p)[3]) {
-        double lambdaMax[3] = {0.0, 0.0, 0.0};  // lambda_k = weight of corner k + 2, largest at a corner of the part
-        for (const glm::dvec3& x : p)
-            for (int k = 0; k < 3; ++k) lambdaMax[k] = std::max(lambdaMax[k], x[(k + 2) % 3]);
-        const double floor = floorOn(lambdaMax);
+        // The weights are linear: on the part each lies between its least and largest at the corners.
+        glm::dvec3 least = p[0], largest = p[0];
+        for (const glm::dvec3& x : p) least = glm::min(least, x), largest = glm::max(largest, x);
+        double tLow[3], tHigh[3];
+        for (int k = 0; k < 3; ++k) {
+            const int l = (k + 1) % 3;
+            tLow[k] = 1.0, tHigh[k] = 0.0;
+            for (const glm::dvec3& x : p) {
+                const double sum = x[k] + x[l];
+                const double t = sum > 0.0 ? x[l] / sum : -1.0;  // -1: the part holds corner k + 2, t_k takes every value
+                if (t < 0.0) tLow[k] = 0.0, tHigh[k] = 1.0;
+                else tLow[k] = std::min(tLow[k], t), tHigh[k] = std::max(tHigh[k], t);
+            }
+        }
+        const double floor = floorOn(least, largest, tLow, tHigh);
         for (int i = 0; i <= 3; ++i)
             for (int j = 0; i + j <= 3; ++j) {
                 glm::dvec3 q[3];
@@ -292,7 +326,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
             r.flags = static_cast<std::uint8_t>(exponent << kCubicCorrectionShift);
             const float correctionScale = exponent ? r.correctionScale() : 0.0f;
             // The stored values, decoded, for the hemisphere test.
-            double drop[3] = {0.0, 0.0, 0.0};  // per edge: 5/4 of its largest correction value along ng
+            double correctionAlong[3][3];  // per edge, its stored values along ng
             for (int k = 0; k < 3; ++k) {
                 for (int side = 0; side < 2; ++side) {
                     const glm::dvec3& e = controls.edge(3 * f + std::size_t(k), side);
@@ -310,7 +344,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
                         r.correction[k][s][i] = static_cast<std::int16_t>(encodeScaled(v[i], correctionScale, kInt16Max));
                         stored[i] = double(r.correction[k][s][i]) * double(correctionScale);
                     }
-                    drop[k] = std::max(drop[k], 1.25 * std::abs(glm::dot(stored, ng)));
+                    correctionAlong[k][s] = glm::dot(stored, ng);
                 }
             }
             r.centre = static_cast<std::uint8_t>(roundHalfAway(std::clamp(controls.centre[f], 0.0, 1.0) * double(kUint8Max)));
@@ -323,7 +357,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
             along[0][2] = glm::dot(edge[2], ng), along[0][1] = glm::dot(edge[3], ng);
             along[1][0] = glm::dot(edge[4], ng), along[2][0] = glm::dot(edge[5], ng);
             along[1][1] = glm::dot(centre, ng);
-            if (!cubicStaysAbove(along, drop)) clamped.mark(chunk, r.flags, f);
+            if (!cubicStaysAbove(along, correctionAlong)) clamped.mark(chunk, r.flags, f);
         }
     });
     clamped.store(storage, geometry);

@@ -222,11 +222,14 @@ TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kerne
         if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
         points.push_back({u, v});
     }
-    std::size_t checked = 0, flagged = 0;
+    for (int i = 0; i <= 16; ++i)  // and a grid, corners and edges included
+        for (int j = 0; i + j <= 16; ++j) points.push_back({float(i) / 16.0f, float(j) / 16.0f});
+    std::size_t checked = 0, flagged = 0, cubicFaces = 0, cubicFlagged = 0;
     for (const Mesh& mesh : meshes)
         for (const bool supplied : {true, false})
             for (Method method : {Method::Phong, Method::PN, Method::BSpline, Method::Cubic}) {
                 const auto s = detail::buildFieldStorage(supplied ? mesh.view() : mesh.viewWithoutNormals(), {method});
+                if (method == Method::Cubic) cubicFaces += s->faceCount, cubicFlagged += s->clampedFaces.size();
                 double lowest = 1.0;
                 for (std::uint32_t f = 0; f < s->faceCount; ++f) {
                     if (std::binary_search(s->clampedFaces.begin(), s->clampedFaces.end(), f)) {
@@ -253,6 +256,12 @@ TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kerne
             }
     CHECK(checked > 100000);
     CHECK(flagged > 0);
+    // And Cubic's bound is tight enough to leave most faces of the real assets off the path: it
+    // counts only what the correction can take away along the face normal, where it can (with
+    // the largest stored value taken as a drop everywhere, over 5% of these faces were flagged; now
+    // 0.5%).
+    INFO(cubicFlagged << " of " << cubicFaces << " Cubic faces flagged");
+    CHECK(cubicFlagged * 100 <= cubicFaces * 2);
 }
 
 // Cubic's AVX2 kernel scales the blend by M = (sum of a_j^2) s_0^2 s_1^2 s_2^2, which falls like
