@@ -20,7 +20,7 @@ namespace bsnormal::detail {
 namespace {
 
 // A face is left on the fast path only if its blend provably keeps at least this component
-// along the face normal everywhere on it (and 1e-6 outside it).
+// along the face normal everywhere on it (Cubic's kernels clamp points up to 1e-6 outside it onto it).
 constexpr double kSafeMargin = 1e-3;
 // max of ls le |le - ls| over the triangle (at ls + le = 1, t = 1/2 +- 1/(2 sqrt 3)).
 const double kSkewWeightBound = 1.0 / (6.0 * std::sqrt(3.0));
@@ -99,14 +99,15 @@ double lowestOn(const double (&v)[3], double lo, double hi) {
 // triangle: `along`, its cubic part's component in Bernstein form, less the most the correction
 // can take away. The correction is sum_k omega_k lambda_k V_k(t_k), V_k the quadratic through its
 // stored values at t = 0, 1/2, 1, whose components along n are `correction[k]`; omega_k >= 0 sum
-// to 1, and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 1] (cubicCorrectionFalloff), so
+// to 1, and lambda_k = w_{k+2} (1 - f w_{k+2}), f in [0, 0.75] (cubicCorrectionFalloff), so
 // 0 <= lambda_k <= w_{k+2}. On a part of the triangle where t_k stays in [lo, hi] (t_k =
 // w_{k+1} / (w_k + w_{k+1}) is a ratio of linear functions: it is extreme at the part's corners),
 // edge k takes away at most drop_k = max(0, -least of V_k . n on [lo, hi]) times omega_k lambda_k,
 // which is at most w_{k+2}; sum_k omega_k lambda_k <= 1/3 bounds the sum by max drop / 3; and with
 // (p, q, r) = (w_k, w_{k+1}, w_{k+2}), omega_k lambda_k <= p^2 q^2 r / (q^2 r^2 + r^2 p^2) <=
-// p q / (2 r) bounds it by sum_k drop_k p q / (2 r) where r > 0: small near the corners, where the
-// other two bounds are not (docs/method.md, section 10, "Hemisphere"). Tested on the whole
+// p q / (2 r): on a part, with p and q at their largest and r at its least, where that is above
+// 0 (else r at its largest), summed over k: small near the corners, where the other two bounds
+// are not (docs/method.md, section 10, "Hemisphere"). Tested on the whole
 // triangle first, then on 4, 16 and 64 equal parts, each part's Bernstein coefficients being
 // blossoms at its corners (De Casteljau subdivision; Farin, "Curves and Surfaces for CAGD",
 // triangular Bezier patches): by the convex hull property the lowest coefficient bounds the cubic
@@ -138,7 +139,7 @@ bool cubicStaysAbove(const BernsteinCubic& along, const double (&correction)[3][
     if (finiteCoefficients && wholeAbove) return true;
     // At a corner the blend is the corner's normal (the correction vanishes there): one below the
     // margin decides at once, before any part is tried.
-    if (!(std::min({along[3][0], along[0][3], along[0][0]}) >= kSafeMargin)) return false;
+    if (!(along[3][0] >= kSafeMargin && along[0][3] >= kSafeMargin && along[0][0] >= kSafeMargin)) return false;
     auto partStaysAbove = [&](const glm::dvec3 (&p)[3]) {
         // The weights are linear: on the part each lies between its least and largest at the corners.
         glm::dvec3 least = p[0], largest = p[0];
@@ -162,7 +163,7 @@ bool cubicStaysAbove(const BernsteinCubic& along, const double (&correction)[3][
                 for (int r = 0; r < i; ++r) q[m++] = p[0];
                 for (int r = 0; r < j; ++r) q[m++] = p[1];
                 while (m < 3) q[m++] = p[2];
-                if (blossom(along, q) < floor) return false;
+                if (!(blossom(along, q) >= floor)) return false;  // NaN too
             }
         return true;
     };

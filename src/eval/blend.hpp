@@ -85,8 +85,11 @@ inline glm::vec3 bsplineBlendScalar(const BSplineFace& r, float midScale, float 
 // step s, it is ((8 - 18 s) (sum of corners) + (9 s - 3) (sum of edge controls)) / 6, whose weight
 // is 6 abc; each edge control is its corner's normal plus a stored offset.
 inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Weights& w) {
-    const float x[3] = {w.a, w.b, w.c};
-    const float abc = w.a * w.b * w.c;
+    // Weights clamped to the closed triangle: up to 1e-6 outside it two of them may nearly cancel,
+    // and t_k = w_{k+1} / (w_k + w_{k+1}) below would leave [0, 1] without bound (the build's
+    // hemisphere bound holds on the triangle). Inside, the same values.
+    const float x[3] = {std::max(w.a, 0.0f), std::max(w.b, 0.0f), std::max(w.c, 0.0f)};
+    const float abc = x[0] * x[1] * x[2];
     const float s = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
                     float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
     const float atCorner = abc * (8.0f - 18.0f * s), atEdge = abc * (9.0f * s - 3.0f);

@@ -86,9 +86,11 @@ VecJet bsplineBlend(const BSplineFace& r, float midScale, float skewScale, const
     return m;
 }
 
-// cubicBlendScalar, step by step.
+// cubicBlendScalar, step by step, with its weights clamped to the closed triangle (a weight
+// below 0, up to 1e-6 outside it, is held at 0: so is its derivative).
 VecJet cubicBlend(const CubicFace& r, float edgeScale, const CornerJets& w) {
-    const Jet* x = w.x;
+    Jet x[3];
+    for (int k = 0; k < 3; ++k) x[k] = w.x[k].v < 0.0f ? constant(0.0f) : w.x[k];
     const Jet abc = x[0] * x[1] * x[2];
     const float s = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
                     float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);

@@ -205,9 +205,19 @@ BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const F
 // only within about 1e-3 of a corner (M ~ eps^4 there), where the divided form runs.
 constexpr float kCubicScaledLeast = 0x1p-40f;
 
+// A point outside the triangle (up to 1e-6: a weight below 0, or a -0) takes the divided form,
+// which clamps its weights to the closed triangle as cubicBlendScalar does: next to a corner the
+// correction's t_k could leave [0, 1] without bound. The fast path sees only weights >= +0.
+BSNORMAL_TARGET inline bool outsideTriangle(__m128 x) { return _mm_movemask_ps(x) != 0; }
+// The weights of the divided form, clamped, and their product abc (b c a, as the fast path's
+// product multiplies them): inside the triangle, the same values.
+BSNORMAL_TARGET inline __m128 clampedWeightsAvx2(glm::vec2 uv) { return _mm_max_ps(cornerWeightsAvx2(uv), _mm_setzero_ps()); }
+inline float clampedProduct(glm::vec2 uv) {
+    return std::max(uv.x, 0.0f) * std::max(uv.y, 0.0f) * std::max(1.0f - uv.x - uv.y, 0.0f);
+}
+
 // The cubic part N of cubicBlendScalar (the Bezier triangle with the centre folded in).
-BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, glm::vec2 uv) {
-    const float abc = uv.x * uv.y * (1.0f - uv.x - uv.y);
+BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, float abc) {
     // The centre step, from kCubicCentreStep at centre 0 to kCubicAdaptiveStep at 255, by a
     // multiply-add instead of cubicBlendScalar's division (a long latency at the head of the kernel).
     constexpr float kStepPerUnit = float((kCubicAdaptiveStep - kCubicCentreStep) / kUint8Max);
@@ -290,9 +300,9 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 // line, and called last, so that the fast path needs no stack frame.
 [[gnu::noinline, gnu::cold]] BSNORMAL_TARGET glm::vec3 dividedCubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
                                                                        glm::vec2 uv) noexcept {
-    const __m128 x = cornerWeightsAvx2(uv);
+    const __m128 x = clampedWeightsAvx2(uv);
     const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
+    const __m128 n = cubicPartAvx2(r, s, x, next, clampedProduct(uv));
     return finishCubicAvx2(r.corrected() ? dividedCorrectionAvx2(r, n, x, next) : n, r.clamped(), s, face);
 }
 
@@ -322,9 +332,9 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     const __m128 s2 = _mm_mul_ps(along, along);
     const __m128 others = _mm_mul_ps(_mm_permute_ps(s2, _MM_SHUFFLE(3, 0, 2, 1)), _mm_permute_ps(s2, _MM_SHUFFLE(3, 1, 0, 2)));
     const __m128 scale = broadcastAvx2<0>(_mm_mul_ps(_mm_mul_ps(s2, others), sum));
-    if (r.clamped() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
+    if (r.clamped() || !(scale[0] >= kCubicScaledLeast) || outsideTriangle(x)) [[unlikely]]
         return dividedCubicAvx2(r, s, face, uv);
-    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv.x * uv.y * (1.0f - uv.x - uv.y));
     // The correction's scale (a power of two) and the falloff's factor ride on lambda, off the
     // longest chain (the factor last: it waits for the centre byte).
     const __m128 lambda = _mm_mul_ps(_mm_mul_ps(previous, _mm_set1_ps(r.correctionScale())), falloffAvx2(r, previous));
@@ -384,11 +394,13 @@ BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
 // same bits, with the weights, the correction's coefficients and the normalization shared by two
 // hits. Where the two sums of a pair stay apart they are two registers here (offsets and
 // offsetsFar; e0, e1 and e2), as in the single-hit form's lanes 0-2 and 3-5. Pairs with a face on the clamping
-// path, or a hit whose correction's scale is below kCubicScaledLeast, take cubicAvx2 per hit.
+// path, a hit outside the triangle, or a hit whose correction's scale is below kCubicScaledLeast,
+// take cubicAvx2 per hit.
 BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q, const FieldStorage& s, glm::vec2 uv,
                                           glm::vec2 uw, glm::vec3* out) noexcept {
     if ((r.flags | q.flags) & kClampFlag) return false;
     const __m256 x = cornerWeightsPair(uv, uw);
+    if (_mm256_movemask_ps(x) != 0) return false;  // outsideTriangle
     const __m256 next = _mm256_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
     const __m256 products = _mm256_mul_ps(x, next);
     const __m256 a2 = _mm256_mul_ps(products, products);

@@ -133,6 +133,11 @@ TEST_CASE("Every method: finite unit normals on the counter-clockwise side, in t
     for (glm::vec2 outside : {glm::vec2(-e, 0.5f), glm::vec2(0.5f, -e), glm::vec2(0.5f + e, 0.5f + e),
                               glm::vec2(-e, -e), glm::vec2(1.0f + e, -e), glm::vec2(-e, 1.0f + e)})
         points.push_back(outside);
+    // Next to corner 0, where the other two weights nearly cancel: for Cubic's correction
+    // t = w_2 / (w_1 + w_2) is then far outside [0, 1] (about -1e6 at the first point).
+    for (glm::vec2 nearCorner : {glm::vec2(e, -0.999999f * e), glm::vec2(-0.999999f * e, e), glm::vec2(e, -0.5f * e),
+                                 glm::vec2(-0.5f * e, e)})
+        points.push_back(nearCorner);
     for (const auto& surface : propertySurfaces())
         for (auto method : test::kMethods)
             for (bool supplied : {true, false}) {

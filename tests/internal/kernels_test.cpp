@@ -172,11 +172,6 @@ TEST_CASE("Cubic records: both faces of a joined edge store the same edge contro
         }
 }
 
-// The build flags a face for the clamping path unless a bound shows its blend stays above the face
-// (docs/method.md, section 7, "The hemisphere"; Cubic's bound: section 10). The kernels only
-// normalize the blends of the other faces, so the bound must hold: no unflagged face may have a
-// blend below it. Checked on the real assets, where Cubic's bound is closest to binding (its
-// centroid, where the correction's weights reach their 1/3, and points around it included).
 TEST_CASE("Cubic's correction reaches a quarter less far to a face's centroid where its corner normals agree, and not at all less where they spread, with the same cross-edge derivative", "[kernels][cubic]") {
     // One face, all corner normals up, no edge offsets, a correction on edge 0 alone (V = 1000 units
     // along x at t = 0, 1/2, 1, scale 1): the blend's x is then the correction's term alone.
@@ -203,6 +198,11 @@ TEST_CASE("Cubic's correction reaches a quarter less far to a face's centroid wh
     CHECK(x(agree, 0.0f) == 0.0);  // and the correction still vanishes on the edge
 }
 
+// The build flags a face for the clamping path unless a bound shows its blend stays above the face
+// (docs/method.md, section 7, "The hemisphere"; Cubic's bound: section 10). The kernels only
+// normalize the blends of the other faces, so the bound must hold: no unflagged face may have a
+// blend below it. Checked on the real assets, where Cubic's bound is closest to binding (its
+// centroid, where the correction's weights reach their 1/3, and points around it included).
 TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kernels][hemisphere]") {
     const std::filesystem::path dir = BSNORMAL_TEST_REALASSETS;
     REQUIRE(std::filesystem::is_directory(dir));
@@ -256,7 +256,7 @@ TEST_CASE("Kernels: no face off the clamping path has a blend below it", "[kerne
             }
     CHECK(checked > 100000);
     CHECK(flagged > 0);
-    // And Cubic's bound is tight enough to leave most faces of the real assets off the path: it
+    // And Cubic's bound is tight enough to leave most faces of these meshes off the path: it
     // counts only what the correction can take away along the face normal, where it can (with
     // the largest stored value taken as a drop everywhere, over 5% of these faces were flagged; now
     // 0.5%).
