@@ -319,7 +319,7 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
                 for (int j = 0; j < 3; ++j)
                     largestCorrection = std::max(largestCorrection, std::abs(controls.correction[9 * f + i][j]));
             int exponent = 0;  // 0: no correction
-            if (largestCorrection > 0.0) {
+            if (largestCorrection >= kCubicSmallestCorrection) {
                 int e = 0;
                 std::frexp(largestCorrection / double(kInt16Max), &e);  // largest / 32767 <= 2^e
                 exponent = std::clamp(e + kCubicCorrectionBias, 1, kCubicCorrectionLargest);

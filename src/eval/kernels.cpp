@@ -205,12 +205,12 @@ BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const F
 // only within about 1e-3 of a corner (M ~ eps^4 there), where the divided form runs.
 constexpr float kCubicScaledLeast = 0x1p-40f;
 
-// A point outside the triangle (up to 1e-6: a weight below 0, or a -0) takes the divided form,
-// which clamps its weights to the closed triangle as cubicBlendScalar does: next to a corner the
-// correction's t_k could leave [0, 1] without bound. The fast path sees only weights >= +0.
-BSNORMAL_TARGET inline bool outsideTriangle(__m128 x) { return _mm_movemask_ps(x) != 0; }
-// The weights of the divided form, clamped, and their product abc (b c a, as the fast path's
-// product multiplies them): inside the triangle, the same values.
+// The divided form clamps its weights to the closed triangle, as cubicBlendScalar does: up to 1e-6
+// outside it, next to a corner where the other two weights nearly cancel, the correction's t_k
+// would leave [0, 1] without bound. Those points are the divided form's (M < kCubicScaledLeast
+// there); elsewhere outside the triangle t_k stays near [0, 1] and the fast path's blend near
+// the edge's (tests/api/normal_field_properties_test.cpp). Its weights, clamped, and their
+// product abc (b c a, as the fast path's product multiplies them): inside, the same values.
 BSNORMAL_TARGET inline __m128 clampedWeightsAvx2(glm::vec2 uv) { return _mm_max_ps(cornerWeightsAvx2(uv), _mm_setzero_ps()); }
 inline float clampedProduct(glm::vec2 uv) {
     return std::max(uv.x, 0.0f) * std::max(uv.y, 0.0f) * std::max(1.0f - uv.x - uv.y, 0.0f);
@@ -296,8 +296,9 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 
 // The kernel with cubicBlendScalar's correction as it writes it, with its divisions: t_k =
 // x_{k+1} / (x_k + x_{k+1}) and 1 / sum of a_j^2. For the points the scaled form leaves (near the
-// corners) and the faces on the clamping path, whose rule needs the blend at its own scale. Out of
-// line, and called last, so that the fast path needs no stack frame.
+// corners), the faces on the clamping path, whose rule needs the blend at
+// its own scale, and the faces without a correction (the cubic part alone). Out of line, and
+// called last, so that the fast path needs no stack frame.
 [[gnu::noinline, gnu::cold]] BSNORMAL_TARGET glm::vec3 dividedCubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
                                                                        glm::vec2 uv) noexcept {
     const __m128 x = clampedWeightsAvx2(uv);
@@ -332,7 +333,8 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     const __m128 s2 = _mm_mul_ps(along, along);
     const __m128 others = _mm_mul_ps(_mm_permute_ps(s2, _MM_SHUFFLE(3, 0, 2, 1)), _mm_permute_ps(s2, _MM_SHUFFLE(3, 1, 0, 2)));
     const __m128 scale = broadcastAvx2<0>(_mm_mul_ps(_mm_mul_ps(s2, others), sum));
-    if (r.clamped() || !(scale[0] >= kCubicScaledLeast) || outsideTriangle(x)) [[unlikely]]
+    // Faces without a correction take the divided form too, which skips it.
+    if (r.clamped() || !r.corrected() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
         return dividedCubicAvx2(r, s, face, uv);
     const __m128 n = cubicPartAvx2(r, s, x, next, uv.x * uv.y * (1.0f - uv.x - uv.y));
     // The correction's scale (a power of two) and the falloff's factor ride on lambda, off the
@@ -394,13 +396,12 @@ BSNORMAL_TARGET inline void storePair(__m256 v, glm::vec3* out) {
 // same bits, with the weights, the correction's coefficients and the normalization shared by two
 // hits. Where the two sums of a pair stay apart they are two registers here (offsets and
 // offsetsFar; e0, e1 and e2), as in the single-hit form's lanes 0-2 and 3-5. Pairs with a face on the clamping
-// path, a hit outside the triangle, or a hit whose correction's scale is below kCubicScaledLeast,
-// take cubicAvx2 per hit.
+// path or without a correction, or a hit whose correction's scale is below kCubicScaledLeast, take
+// cubicAvx2 per hit.
 BSNORMAL_TARGET inline bool cubicPairAvx2(const CubicFace& r, const CubicFace& q, const FieldStorage& s, glm::vec2 uv,
                                           glm::vec2 uw, glm::vec3* out) noexcept {
-    if ((r.flags | q.flags) & kClampFlag) return false;
+    if (((r.flags | q.flags) & kClampFlag) || !r.corrected() || !q.corrected()) return false;
     const __m256 x = cornerWeightsPair(uv, uw);
-    if (_mm256_movemask_ps(x) != 0) return false;  // outsideTriangle
     const __m256 next = _mm256_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
     const __m256 products = _mm256_mul_ps(x, next);
     const __m256 a2 = _mm256_mul_ps(products, products);

@@ -106,6 +106,11 @@ static_assert(sizeof(BSplineFace) == 64);
 inline constexpr int kCubicCorrectionShift = 1;
 inline constexpr int kCubicCorrectionBias = 100;
 inline constexpr int kCubicCorrectionLargest = 127;  ///< the largest E (7 bits)
+/// A face whose correction's largest value is below this (in units of the unit normal: 2^-16 of
+/// float's rounding of it) keeps none (E = 0): such values are the double rounding of two faces'
+/// derivatives that agree (flat regions), and their power-of-two scales (down to 2^-68) sent the
+/// kernel's products into float's subnormal range, twice the time per hit.
+inline constexpr double kCubicSmallestCorrection = 0x1p-40;
 
 /// Cubic, two cache lines: a cubic Bezier triangle of normals plus a cross-derivative correction
 /// (docs/method.md, "The cubic method"). The three vertex normals (float); for edge k (corner k
