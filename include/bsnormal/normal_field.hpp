@@ -100,9 +100,6 @@ public:
     /// face's own: across an edge the field is continuous but its derivatives generally jump, and
     /// at points on an edge or corner (folds' detached corners included, which simply belong to
     /// the face's own function) they are those of this face's formula. Zero for Method::Flat.
-    /// Up to 1e-6 outside the triangle, Method::Cubic's are those of its blend with any negative
-    /// weight held at 0 (as its normal is next to the corners: docs/method.md, section 10,
-    /// "Hemisphere").
     /// Where Method::BSpline or Method::Cubic lift a blend into the face plane (see
     /// evaluateNormal), they are the derivatives of the lifted function; on the boundary of that
     /// region (where the function has a kink) the one-sided derivative of the side the evaluation

@@ -22,6 +22,12 @@ namespace {
 // A face is left on the fast path only if its blend provably keeps at least this component
 // along the face normal everywhere on it (Cubic's kernels clamp points up to 1e-6 outside it onto it).
 constexpr double kSafeMargin = 1e-3;
+// Up to 1e-6 outside the triangle, beyond edge k, the correction's weight lambda_k = w_{k+2} is
+// below 0 and its term pulls by about 1e-6 times V_k: within the margin above while every value
+// is at most this. A face with a larger one (the neighbour a sliver, whose cross derivative grows
+// like 1 / its height: none on data/, whose largest unflagged value is 62.5) takes the clamping
+// path, which lifts whatever goes below.
+constexpr double kLargestUnliftedCorrection = 128.0;
 // max of ls le |le - ls| over the triangle (at ls + le = 1, t = 1/2 +- 1/(2 sqrt 3)).
 const double kSkewWeightBound = 1.0 / (6.0 * std::sqrt(3.0));
 
@@ -358,7 +364,8 @@ void buildCubicRecords(FieldStorage& storage, const Fans& fans, const FaceGeomet
             along[0][2] = glm::dot(edge[2], ng), along[0][1] = glm::dot(edge[3], ng);
             along[1][0] = glm::dot(edge[4], ng), along[2][0] = glm::dot(edge[5], ng);
             along[1][1] = glm::dot(centre, ng);
-            if (!cubicStaysAbove(along, correctionAlong)) clamped.mark(chunk, r.flags, f);
+            if (largestCorrection > kLargestUnliftedCorrection || !cubicStaysAbove(along, correctionAlong))
+                clamped.mark(chunk, r.flags, f);
         }
     });
     clamped.store(storage, geometry);

@@ -85,11 +85,8 @@ inline glm::vec3 bsplineBlendScalar(const BSplineFace& r, float midScale, float 
 // step s, it is ((8 - 18 s) (sum of corners) + (9 s - 3) (sum of edge controls)) / 6, whose weight
 // is 6 abc; each edge control is its corner's normal plus a stored offset.
 inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Weights& w) {
-    // Weights clamped to the closed triangle: up to 1e-6 outside it two of them may nearly cancel,
-    // and t_k = w_{k+1} / (w_k + w_{k+1}) below would leave [0, 1] without bound (the build's
-    // hemisphere bound holds on the triangle). Inside, the same values.
-    const float x[3] = {std::max(w.a, 0.0f), std::max(w.b, 0.0f), std::max(w.c, 0.0f)};
-    const float abc = x[0] * x[1] * x[2];
+    const float x[3] = {w.a, w.b, w.c};
+    const float abc = w.a * w.b * w.c;
     const float s = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
                     float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
     const float atCorner = abc * (8.0f - 18.0f * s), atEdge = abc * (9.0f * s - 3.0f);
@@ -123,7 +120,10 @@ inline glm::vec3 cubicBlendScalar(const CubicFace& r, float edgeScale, const Wei
             for (int k = 0; k < 3; ++k) {
                 if (a2[k] == 0.0f) continue;
                 const float next = x[k == 2 ? 0 : k + 1], along = x[k] + next;
-                const float t = along > 0.0f ? next / along : 0.5f;
+                // t in [0, 1]: up to 1e-6 outside the triangle, next to a corner where the two
+                // weights nearly cancel, it would run to about -1e6 (docs/method.md, section 10,
+                // "Hemisphere"). Inside, next / along is in [0, 1] already.
+                const float t = along > 0.0f ? std::clamp(next / along, 0.0f, 1.0f) : 0.5f;
                 const float lambda = x[k == 0 ? 2 : k - 1];
                 const float weight = a2[k] / sum * (lambda * (1.0f - falloff * lambda));
                 const float l0 = (1.0f - t) * (1.0f - 2.0f * t), l1 = 4.0f * t * (1.0f - t), l2 = t * (2.0f * t - 1.0f);

@@ -6,6 +6,8 @@
 
 #include "eval/derivatives.hpp"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 #include <cassert>
@@ -86,11 +88,9 @@ VecJet bsplineBlend(const BSplineFace& r, float midScale, float skewScale, const
     return m;
 }
 
-// cubicBlendScalar, step by step, with its weights clamped to the closed triangle (a weight
-// below 0, up to 1e-6 outside it, is held at 0: so is its derivative).
+// cubicBlendScalar, step by step.
 VecJet cubicBlend(const CubicFace& r, float edgeScale, const CornerJets& w) {
-    Jet x[3];
-    for (int k = 0; k < 3; ++k) x[k] = w.x[k].v < 0.0f ? constant(0.0f) : w.x[k];
+    const Jet* x = w.x;
     const Jet abc = x[0] * x[1] * x[2];
     const float s = (1.0f - float(r.centre) / kUint8Max) * float(kCubicCentreStep) +
                     float(r.centre) / kUint8Max * float(kCubicAdaptiveStep);
@@ -123,7 +123,8 @@ VecJet cubicBlend(const CubicFace& r, float edgeScale, const CornerJets& w) {
     for (int k = 0; k < 3; ++k) {
         if (a2[k].v == 0.0f) continue;
         const Jet next = x[nextCorner(k)], along = x[k] + next;
-        const Jet t = along.v > 0.0f ? next / along : constant(0.5f);
+        Jet t = along.v > 0.0f ? next / along : constant(0.5f);
+        if (t.v < 0.0f || t.v > 1.0f) t = constant(std::clamp(t.v, 0.0f, 1.0f));  // as cubicBlendScalar
         const Jet one = constant(1.0f);
         const Jet lambda = x[k == 0 ? 2 : k - 1];
         const Jet weight = (a2[k] / sum) * (lambda * (one - falloff * lambda));

@@ -205,17 +205,6 @@ BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const F
 // only within about 1e-3 of a corner (M ~ eps^4 there), where the divided form runs.
 constexpr float kCubicScaledLeast = 0x1p-40f;
 
-// The divided form clamps its weights to the closed triangle, as cubicBlendScalar does: up to 1e-6
-// outside it, next to a corner where the other two weights nearly cancel, the correction's t_k
-// would leave [0, 1] without bound. Those points are the divided form's (M < kCubicScaledLeast
-// there); elsewhere outside the triangle t_k stays near [0, 1] and the fast path's blend near
-// the edge's (tests/api/normal_field_properties_test.cpp). Its weights, clamped, and their
-// product abc (b c a, as the fast path's product multiplies them): inside, the same values.
-BSNORMAL_TARGET inline __m128 clampedWeightsAvx2(glm::vec2 uv) { return _mm_max_ps(cornerWeightsAvx2(uv), _mm_setzero_ps()); }
-inline float clampedProduct(glm::vec2 uv) {
-    return std::max(uv.x, 0.0f) * std::max(uv.y, 0.0f) * std::max(1.0f - uv.x - uv.y, 0.0f);
-}
-
 // The cubic part N of cubicBlendScalar (the Bezier triangle with the centre folded in).
 BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, float abc) {
     // The centre step, from kCubicCentreStep at centre 0 to kCubicAdaptiveStep at 255, by a
@@ -282,8 +271,10 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     // subnormal, its reciprocal overflows, and an edge with a_k = 0 got 0 * inf (NaN normals
     // before).
     const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, _mm_mul_ps(previous, falloffAvx2(r, previous))), _mm_set1_ps(sum));
-    // t = 1/2 where the edge has no weight at all (its term has weight 0 then).
-    const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), quotients, _mm_cmpgt_ps(along, _mm_setzero_ps()));
+    // t = 1/2 where the edge has no weight at all (its term has weight 0 then); in [0, 1] as
+    // cubicBlendScalar has it.
+    const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), _mm_min_ps(_mm_max_ps(quotients, _mm_setzero_ps()), _mm_set1_ps(1.0f)),
+                                   _mm_cmpgt_ps(along, _mm_setzero_ps()));
     const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
     const __m128 rest = _mm_sub_ps(one, t);
     // The quadratic Lagrange weights at t = 0, 1/2, 1, times omega lambda.
@@ -301,9 +292,9 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 // called last, so that the fast path needs no stack frame.
 [[gnu::noinline, gnu::cold]] BSNORMAL_TARGET glm::vec3 dividedCubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
                                                                        glm::vec2 uv) noexcept {
-    const __m128 x = clampedWeightsAvx2(uv);
+    const __m128 x = cornerWeightsAvx2(uv);
     const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 n = cubicPartAvx2(r, s, x, next, clampedProduct(uv));
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv.x * uv.y * (1.0f - uv.x - uv.y));
     return finishCubicAvx2(r.corrected() ? dividedCorrectionAvx2(r, n, x, next) : n, r.clamped(), s, face);
 }
 

@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 using namespace bsnormal;
 using bsnormal::test::degreesBetween;
@@ -157,6 +159,25 @@ TEST_CASE("Every method: finite unit normals on the counter-clockwise side, in t
                 CHECK(allUnit);
                 CHECK(lowest >= -1e-6);
             }
+}
+
+// Beside a sliver (height 1e-7) the cubic's cross derivative across the shared edge is huge, and
+// so is the correction that matches it (|V| about 4e6): 1e-6 beyond that edge its term, about
+// 1e-6 V with the sign of the outside weight, sent the normal below the face (z = -0.9999 for
+// some apex normals) until such faces took the clamping path (docs/method.md, section 10).
+TEST_CASE("Cubic: beside a sliver, points 1e-6 beyond the shared edge stay on the counter-clockwise side", "[cubic][properties]") {
+    double lowest = 1.0;
+    for (int a = 0; a < 24; ++a)
+        for (int b = 1; b < 12; ++b) {
+            const double theta = a * 2.0 * 3.14159265358979 / 24.0, phi = b * 3.14159265358979 / 24.0;
+            const glm::vec3 apex(float(std::sin(phi) * std::cos(theta)), float(std::sin(phi) * std::sin(theta)), float(std::cos(phi)));
+            const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0.5f, -1e-7f, 0}};
+            const std::vector<glm::vec3> normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, apex};
+            const std::vector<glm::uvec3> triangles = {{0, 1, 2}, {1, 0, 3}};
+            const NormalField field = NormalField::build({positions, triangles, normals}, {Method::Cubic});
+            for (int i = 1; i < 64; ++i) lowest = std::min(lowest, double(field.evaluateNormal(0, {float(i) / 64.0f, -1e-6f}).z));
+        }
+    CHECK(lowest >= 0.0);
 }
 
 TEST_CASE("PN and Phong: continuous across smooth edges and equal to the vertex normals", "[pn][phong][properties]") {

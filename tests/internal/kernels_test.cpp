@@ -92,9 +92,10 @@ TEST_CASE("Kernels: every instruction set gives the same normals", "[kernels]") 
                             float u = unit(rng), v = unit(rng);
                             if (u + v > 1.0f) u = 1.0f - u, v = 1.0f - v;
                             u = std::max(u, 0.0f), v = std::max(v, 0.0f);
-                            // In the closed triangle (the points above reached 0.1 beyond it, where
-                            // Cubic's kernels need not agree: its scalar one clamps the weights).
-                            if (u + v > 1.0f) u /= u + v, v = 1.0f - u;
+                            // Cubic's in the closed triangle: the points above reach 0.1 beyond it,
+                            // where its kernels need not agree (the scalar one and the divided form
+                            // keep t in [0, 1], the fast form has no t).
+                            if (method == Method::Cubic && u + v > 1.0f) u /= u + v, v = 1.0f - u;
                             const double angle = test::degreesBetween(kernel(records, field.get(), f, {u, v}),
                                                                       reference(records, field.get(), f, {u, v}));
                             (clamped ? worstClamped : worst) = std::max(clamped ? worstClamped : worst, angle);
