@@ -20,13 +20,18 @@ namespace bsnormal::detail {
 namespace {
 
 // A face is left on the fast path only if its blend provably keeps at least this component
-// along the face normal everywhere on it (Cubic's kernels clamp points up to 1e-6 outside it onto it).
+// along the face normal everywhere on it (and, for Cubic, 1e-6 outside it: kLargestUnliftedCorrection).
 constexpr double kSafeMargin = 1e-3;
-// Up to 1e-6 outside the triangle, beyond edge k, the correction's weight lambda_k = w_{k+2} is
-// below 0 and its term pulls by about 1e-6 times V_k: within the margin above while every value
-// is at most this. A face with a larger one (the neighbour a sliver, whose cross derivative grows
-// like 1 / its height: none on data/, whose largest unflagged value is 62.5) takes the clamping
-// path, which lifts whatever goes below.
+// Up to delta = 1e-6 outside the triangle, beyond edge k, the correction's weight lambda_k = w_{k+2}
+// is below 0, so its term pulls against the bound's sign; with every stored component at most
+// this, V . n <= sqrt(3) 128 = 222, its quadratic overshoots that by at most 5/4, and with the
+// neighbouring edge's term next to a corner (half as much) the correction takes at most
+// 1.5 (5/4) 222 delta = 4.2e-4; the cubic part's controls differ by at most about 109 (each edge
+// offset is within kCubicLargestStep's 42.7, the centre within 64 of the corner mean), so it
+// falls by at most 3 109 delta = 3.3e-4 beyond the edge: 7.5e-4 in all, inside the margin, which
+// holds on the edge itself. A face with a larger value (beside a sliver, whose cross derivative
+// grows like 1 / its height: none on data/, whose largest unflagged value is 62.5) takes the
+// clamping path, which lifts whatever goes below.
 constexpr double kLargestUnliftedCorrection = 128.0;
 // max of ls le |le - ls| over the triangle (at ls + le = 1, t = 1/2 +- 1/(2 sqrt 3)).
 const double kSkewWeightBound = 1.0 / (6.0 * std::sqrt(3.0));

@@ -272,8 +272,9 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
     // before).
     const __m128 weight = _mm_div_ps(_mm_mul_ps(a2, _mm_mul_ps(previous, falloffAvx2(r, previous))), _mm_set1_ps(sum));
     // t = 1/2 where the edge has no weight at all (its term has weight 0 then); in [0, 1] as
-    // cubicBlendScalar has it.
-    const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), _mm_min_ps(_mm_max_ps(quotients, _mm_setzero_ps()), _mm_set1_ps(1.0f)),
+    // cubicBlendScalar's std::clamp has it (a NaN and a -0 kept: maxps and minps return their
+    // second operand then).
+    const __m128 t = _mm_blendv_ps(_mm_set1_ps(0.5f), _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), quotients)),
                                    _mm_cmpgt_ps(along, _mm_setzero_ps()));
     const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
     const __m128 rest = _mm_sub_ps(one, t);

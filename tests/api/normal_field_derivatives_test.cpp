@@ -290,6 +290,32 @@ TEST_CASE("Normal derivatives are zero for Flat, and the normal is evaluateNorma
     }
 }
 
+// Ray tracers' barycentrics fall just outside an edge by rounding all the time: there the
+// derivatives must be those just inside. (Cubic once held a negative weight at 0 to keep its
+// correction bounded 1e-6 outside the triangle; dn/du then jumped by 1.7 times its size across the
+// edge. It keeps t_k in [0, 1] instead: docs/method.md, section 10, "Hemisphere".)
+TEST_CASE("Normal derivatives are continuous across an edge for hits just outside it, every method",
+          "[derivatives]") {
+    const suite::Surface torus = suite::irregularTorus(24, 8, 3);
+    for (const Method method : test::kMethods) {
+        const NormalField field = NormalField::build(torus.mesh.viewWithoutNormals(), {method});
+        double worst = 0.0;
+        for (std::uint32_t face = 0; face < field.faceCount(); ++face)
+            for (const float t : {0.2f, 0.5f, 0.8f}) {
+                // Across edge 0 (v = 0) and edge 2 (u = 0), 2e-7 inside and outside.
+                for (const auto& [inside, outside] : {std::pair{glm::vec2(t, 2e-7f), glm::vec2(t, -2e-7f)},
+                                                      std::pair{glm::vec2(2e-7f, t), glm::vec2(-2e-7f, t)}}) {
+                    const NormalDerivatives a = field.evaluateNormalDerivatives(face, inside);
+                    const NormalDerivatives b = field.evaluateNormalDerivatives(face, outside);
+                    const double size = glm::length(a.dndu) + glm::length(a.dndv) + 1e-3;
+                    worst = std::max(worst, double(glm::length(a.dndu - b.dndu) + glm::length(a.dndv - b.dndv)) / size);
+                }
+            }
+        INFO(toString(method));
+        CHECK(worst <= 0.02);
+    }
+}
+
 TEST_CASE("Normal derivatives: the batch form is the single form bit for bit", "[derivatives]") {
     const suite::Surface sphere = suite::uvSphere(16, 8);
     for (const Method method : test::kMethods) {
