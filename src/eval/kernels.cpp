@@ -206,7 +206,8 @@ BSNORMAL_TARGET inline glm::vec3 finishCubicAvx2(__m128 n, bool clamped, const F
 constexpr float kCubicScaledLeast = 0x1p-40f;
 
 // The cubic part N of cubicBlendScalar (the Bezier triangle with the centre folded in).
-BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, float abc) {
+BSNORMAL_TARGET inline __m128 cubicPartAvx2(const CubicFace& r, const FieldStorage& s, __m128 x, __m128 next, glm::vec2 uv) {
+    const float abc = uv.x * uv.y * (1.0f - uv.x - uv.y);
     // The centre step, from kCubicCentreStep at centre 0 to kCubicAdaptiveStep at 255, by a
     // multiply-add instead of cubicBlendScalar's division (a long latency at the head of the kernel).
     constexpr float kStepPerUnit = float((kCubicAdaptiveStep - kCubicCentreStep) / kUint8Max);
@@ -288,14 +289,14 @@ BSNORMAL_TARGET inline __m128 dividedCorrectionAvx2(const CubicFace& r, __m128 n
 
 // The kernel with cubicBlendScalar's correction as it writes it, with its divisions: t_k =
 // x_{k+1} / (x_k + x_{k+1}) and 1 / sum of a_j^2. For the points the scaled form leaves (near the
-// corners), the faces on the clamping path, whose rule needs the blend at
-// its own scale, and the faces without a correction (the cubic part alone). Out of line, and
-// called last, so that the fast path needs no stack frame.
+// corners), the faces on the clamping path, whose rule needs the blend at its own scale, and the
+// faces without a correction (the cubic part alone). Out of line, and called last, so that the
+// fast path needs no stack frame.
 [[gnu::noinline, gnu::cold]] BSNORMAL_TARGET glm::vec3 dividedCubicAvx2(const CubicFace& r, const FieldStorage& s, std::uint32_t face,
                                                                        glm::vec2 uv) noexcept {
     const __m128 x = cornerWeightsAvx2(uv);
     const __m128 next = _mm_permute_ps(x, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 n = cubicPartAvx2(r, s, x, next, uv.x * uv.y * (1.0f - uv.x - uv.y));
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
     return finishCubicAvx2(r.corrected() ? dividedCorrectionAvx2(r, n, x, next) : n, r.clamped(), s, face);
 }
 
@@ -328,7 +329,7 @@ BSNORMAL_TARGET inline glm::vec3 cubicAvx2(const CubicFace& r, const FieldStorag
     // Faces without a correction take the divided form too, which skips it.
     if (r.clamped() || !r.corrected() || !(scale[0] >= kCubicScaledLeast)) [[unlikely]]
         return dividedCubicAvx2(r, s, face, uv);
-    const __m128 n = cubicPartAvx2(r, s, x, next, uv.x * uv.y * (1.0f - uv.x - uv.y));
+    const __m128 n = cubicPartAvx2(r, s, x, next, uv);
     // The correction's scale (a power of two) and the falloff's factor ride on lambda, off the
     // longest chain (the factor last: it waits for the centre byte).
     const __m128 lambda = _mm_mul_ps(_mm_mul_ps(previous, _mm_set1_ps(r.correctionScale())), falloffAvx2(r, previous));
