@@ -88,11 +88,15 @@ EdgeTopology buildEdgeTopology(std::span<const glm::uvec3> triangles, std::size_
     for (std::size_t range = 0; range < ranges; ++range)
         starts[range].reserve((start[chunkBegin(vertexCount, range + 1, ranges)] - start[chunkBegin(vertexCount, range, ranges)]) / 2 + 1);
     forEachChunk(threads, vertexCount, [&](std::size_t begin, std::size_t end, std::size_t range) {
+        // The list is filled as a local and put back: the ranges' vector headers share a cache
+        // line, and an append per edge to them from two threads took the step's whole speed-up.
+        Buffer<std::uint32_t> list;
+        list.swap(starts[range]);
         Buffer<std::uint64_t> scratch;
         for (std::size_t v = begin; v < end; ++v)
-            sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, start[v], hi, scratch,
-                            starts[range]);
-        edgesBefore[range + 1] = std::uint32_t(starts[range].size());
+            sortByLargerEnd({sorted.data() + start[v], sorted.data() + start[v + 1]}, start[v], hi, scratch, list);
+        edgesBefore[range + 1] = std::uint32_t(list.size());
+        list.swap(starts[range]);
     });
     for (std::size_t i = 1; i <= ranges; ++i) edgesBefore[i] += edgesBefore[i - 1];
     if (ranges == 1) {

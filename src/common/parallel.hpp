@@ -142,10 +142,12 @@ template <class Vector>
 double largestComponent(unsigned threads, std::size_t count, Vector&& vector) {
     Buffer<double> largest(chunkCount(threads, count), 0.0);
     forEachChunk(threads, count, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        double most = 0.0;  // a local: the chunks' slots share a cache line
         for (std::size_t i = begin; i < end; ++i) {
             const auto v = vector(i);
-            for (int k = 0; k < 3; ++k) largest[chunk] = std::max(largest[chunk], std::abs(double(v[k])));
+            for (int k = 0; k < 3; ++k) most = std::max(most, std::abs(double(v[k])));
         }
+        largest[chunk] = most;
     });
     return *std::max_element(largest.begin(), largest.end());
 }
