@@ -31,14 +31,14 @@ inline constexpr float kInt8Max = 127.0f;
 
 /// std::lround(x) (nearest, halves away from zero), bit for bit, without its library call: the
 /// build rounds 46 values a Cubic face. Exact for |x| < 2^31: the truncation t and x - t are exact
-/// there; other values (NaN included) take std::lround.
+/// there; other values (NaN included) take std::lround. Without branches on the rest: its sign
+/// and size are data, and their mispredictions took half of step 7's time (38.5 -> 18.2 ms on an
+/// 80K-face torus).
 inline long roundHalfAway(double x) {
     if (!(std::abs(x) < 0x1p31)) return std::lround(x);
-    long t = static_cast<long>(x);
+    const long t = static_cast<long>(x);
     const double rest = x - double(t);
-    if (rest >= 0.5) ++t;
-    else if (rest <= -0.5) --t;
-    return t;
+    return t + long(rest >= 0.5) - long(rest <= -0.5);
 }
 
 /// PN's mid-edge normal components: snorm16 of a value clamped to [-1, 1], and back.
