@@ -62,12 +62,6 @@ public:
         }
     }
 
-    /// The root of x's set without shortening paths (several threads may read at once).
-    std::uint32_t root(std::uint32_t x) const {
-        while (parent_[x] != x) x = parent_[x];
-        return x;
-    }
-
     Buffer<std::uint32_t>& parents() { return parent_; }
 
 private:
@@ -165,17 +159,15 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
             join.template operator()<true>(begin, end);
         });
 
-    // Fans are numbered in the order of their smallest corner, their set's root: each chunk
-    // numbers its roots from the count of those before it. fanOfCorner holds each corner's root
-    // until the roots have their numbers.
+    // Fans are numbered in the order of their smallest corner, their set's root, and the links
+    // become the fans' numbers in place (12 bytes a face fewer at this step's peak than a second
+    // array, and on several threads no fresh pages: faulting in such an array took most of this
+    // step's time with two threads). Every link points to a smaller corner of the same set.
     Fans fans;
+    Buffer<std::uint32_t>& links = sets.parents();
     if (chunkCount(threads, cornerCount) == 1) {
-        // On one thread, in one pass over the links themselves: every link points to a smaller
-        // corner of the same set (a root is its set's smallest), so in increasing order a corner
-        // is a root, numbered when met, or takes the number its parent already got. The links
-        // become the fans' numbers in place (12 bytes a face fewer at this step's peak). Then the
-        // fans' vertices, at their roots.
-        Buffer<std::uint32_t>& links = sets.parents();
+        // On one thread, in one pass: in increasing order a corner is a root, numbered when met,
+        // or takes the number its parent already got. Then the fans' vertices, at their roots.
         std::uint32_t fanCount = 0;
         for (std::uint32_t c = 0; c < cornerCount; ++c) links[c] = links[c] == c ? fanCount++ : links[links[c]];
         fans.fanOfCorner = std::move(links);
@@ -184,45 +176,50 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
             if (fans.fanOfCorner[c] == fan) fans.vertexOfFan[fan++] = vertexAt(triangles, c);
         return fans;
     }
-    // Two passes: each chunk finds its corners' roots and counts its roots; then numbers its
-    // roots from the count of those before it and renames its corners whose root is in it (met
-    // before them: a root is its set's smallest corner), deferring the others (roots in earlier
-    // chunks, numbered by another thread: few, on a coherent mesh), renamed after.
-    fans.fanOfCorner.resize(cornerCount);
+    // On several, two passes. First each chunk points its corners' links at their roots, in
+    // increasing order, and counts its roots: a link into the chunk already points at its root,
+    // one into an earlier chunk is followed there (atomically: that chunk rewrites its links at
+    // the same time, each to its root, an ancestor too). Then each chunk numbers its roots from
+    // the count of those before it and renames its corners whose root is in it (met before
+    // them), deferring the others (roots in earlier chunks, numbered by another thread: few, on
+    // a coherent mesh), renamed after from their roots' numbers.
     const std::size_t chunks = chunkCount(threads, cornerCount);
     Buffer<std::uint32_t> fansBefore(chunks + 1, 0);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t roots = 0;
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            const std::uint32_t root = sets.root(c);
-            fans.fanOfCorner[c] = root;
-            roots += root == c ? 1u : 0u;
+            std::uint32_t root = links[c];  // only this chunk writes it
+            if (root == c) ++roots;
+            else if (root >= begin) root = links[root];
+            else
+                for (std::uint32_t up; (up = std::atomic_ref<std::uint32_t>(links[root]).load(std::memory_order_relaxed)) != root;)
+                    root = up;
+            std::atomic_ref<std::uint32_t>(links[c]).store(root, std::memory_order_relaxed);
         }
         fansBefore[chunk + 1] = roots;
     });
     for (std::size_t i = 1; i <= chunks; ++i) fansBefore[i] += fansBefore[i - 1];
     fans.vertexOfFan.resize(fansBefore.back());
-    Buffer<std::uint32_t>& fanOfRoot = sets.parents();  // the links are no longer needed
     std::vector<Buffer<std::uint32_t>> deferred(chunks);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t fan = fansBefore[chunk];
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            const std::uint32_t root = fans.fanOfCorner[c];
+            const std::uint32_t root = links[c];
             if (root == c) {
-                fanOfRoot[c] = fan;
                 fans.vertexOfFan[fan] = vertexAt(triangles, c);
-                fans.fanOfCorner[c] = fan++;
+                links[c] = fan++;
             } else if (root >= begin) {
-                fans.fanOfCorner[c] = fanOfRoot[root];
+                links[c] = links[root];  // numbered already: root < c
             } else {
-                deferred[chunk].push_back(c);
+                deferred[chunk].push_back(c);  // keeps its root
             }
         }
     });
     for (const Buffer<std::uint32_t>& corners : deferred)
         forEachChunk(threads, corners.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t i = begin; i < end; ++i) fans.fanOfCorner[corners[i]] = fanOfRoot[fans.fanOfCorner[corners[i]]];
+            for (std::size_t i = begin; i < end; ++i) links[corners[i]] = links[links[corners[i]]];  // a root's number
         });
+    fans.fanOfCorner = std::move(links);
     return fans;
 }
 
