@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The build at scale (issue 13): builds Release, runs bsnormal_scale_benchmarks (NormalField::build
 # per method from 1K to 4M faces, generated and shuffled, the real meshes, Embree's BVH build
-# beside it, refits, evaluation from several threads; 3 repetitions interleaved at random) and
+# beside it, refits, evaluation from several threads; 5 repetitions interleaved at random) and
 # writes docs/generated/scale.md and docs/generated/scale/ (ns_per_face.png, the raw JSON).
-# About 10 to 15 minutes on 2 shared cores. Usage: scripts/report-scale.sh [build-dir] [--with-16m]
+# About 9 minutes on 2 shared cores. Usage: scripts/report-scale.sh [build-dir] [--with-16m]
 # (--with-16m adds the 16M-face runs: about 8 GB of memory and several more minutes).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,7 +26,7 @@ mkdir -p "$out"
     echo "load:       $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the start"
     echo "command:    scripts/report-scale.sh ${extra[*]:-}"
 } > "$out/machine.txt"
-"$build/benchmarks/bsnormal_scale_benchmarks" "${extra[@]}" --benchmark_repetitions=3 \
+"$build/benchmarks/bsnormal_scale_benchmarks" "${extra[@]}" --benchmark_repetitions=5 \
     --benchmark_enable_random_interleaving=true --benchmark_min_time=0.05 --benchmark_report_aggregates_only=true \
     --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json
 echo "load:       $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the end" >> "$out/machine.txt"
