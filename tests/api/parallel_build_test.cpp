@@ -78,17 +78,22 @@ MeshView viewOf(const Case& c) { return c.supplied ? c.mesh.view() : c.mesh.view
 
 }  // namespace
 
-TEST_CASE("Parallel build: 4 threads give the field 1 thread gives, bit for bit, every method", "[concurrency]") {
+TEST_CASE("Parallel build: 4 threads give the field 1 thread gives, bit for bit, every method, in order and shuffled",
+          "[concurrency]") {
+    // Shuffled, most of a fan's links cross chunks: under ThreadSanitizer, step 4's numbering
+    // follows links into chunks that rewrite theirs at the same time.
     const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;
-    for (const Method method : test::kMethods) {
-        INFO("method " << toString(method));
-        Options one{method};
-        Options four = one;
-        four.threads = 4;
-        const NormalField a = NormalField::build(torus.viewWithoutNormals(), one);
-        const NormalField b = NormalField::build(torus.viewWithoutNormals(), four);
-        CHECK(differences(a, b) == 0);
-    }
+    const Mesh shuffled = test::shuffled(torus, 5);
+    for (const Mesh* mesh : {&torus, &shuffled})
+        for (const Method method : test::kMethods) {
+            INFO("method " << toString(method) << (mesh == &torus ? ", in order" : ", shuffled"));
+            Options one{method};
+            Options four = one;
+            four.threads = 4;
+            const NormalField a = NormalField::build(mesh->viewWithoutNormals(), one);
+            const NormalField b = NormalField::build(mesh->viewWithoutNormals(), four);
+            CHECK(differences(a, b) == 0);
+        }
 }
 
 TEST_CASE("Parallel build: threads 2, 3, 8 and 0 give the 1-thread field on generated, shuffled, broken and real meshes",
