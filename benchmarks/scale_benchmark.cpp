@@ -170,6 +170,21 @@ void BM_ScaleBuild(benchmark::State& state, Method method) {
     state.counters["field_bytes_per_face"] = double(fieldBytes) / faces;
 }
 
+// The same one-thread build timed after an untimed one of the same mesh, in the same process.
+// BM_ScaleBuild's rows of millions of faces are single builds that meet memory the process has
+// not used yet, and on the project's VM that costs most: a first touch takes about 2.2 ms per MB
+// in 4 KiB pages and 1.3 ms per MB in huge pages the first time, 0.06-0.2 after (docs/method.md,
+// section 13). These rows show what the passes cost once that memory is at hand. Args: layout,
+// faces.
+void BM_WarmBuild(benchmark::State& state, Method method) {
+    const Mesh& mesh = meshFor(Layout(state.range(0)), std::size_t(state.range(1)));
+    Options options{method};
+    options.threads = 1;
+    benchmark::DoNotOptimize(NormalField::build(mesh.view(), options));
+    for (auto _ : state) state.SetIterationTime(secondsToBuild(mesh.view(), options));
+    countFaces(state, mesh);
+}
+
 // A refit for new positions (the torus bent, alternately one way and the other), the topology
 // made once outside the timing. Args: layout, faces, threads. Only the refit is timed (manual
 // time); each iteration also builds the same pose afresh, untimed, just before: build_ms is that
@@ -347,6 +362,15 @@ void registerAll(bool with16m) {
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime();
     }
+    // The flatness targets' sizes, for the default method and Phong.
+    std::vector<Method> warm = {Options{}.method};
+    if (Options{}.method != Method::Phong) warm.push_back(Method::Phong);
+    for (const Method m : warm)
+        benchmark::RegisterBenchmark(runName("BM_WarmBuild", m).c_str(), BM_WarmBuild, m)
+            ->ArgNames({"layout", "faces"})
+            ->ArgsProduct({{kGrid, kShuffled}, {1000, 1000000, 4000000}})
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime();
     // Four pairs a repetition (1M Cubic: about 15 s with the untimed pair).
     std::vector<Method> speedUps = {Options{}.method};
     if (Options{}.method != Method::Phong) speedUps.push_back(Method::Phong);

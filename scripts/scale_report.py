@@ -126,12 +126,20 @@ def main():
     if worst:
         row(f"{D} build <= 2.5x Phong's, every size, 1 thread", f"at most {worst[0]:.2f}x (at {worst[1]} faces)",
             worst[0] <= 2.5)
+    def warm(method, layout, faces):
+        return runs.get(("BM_WarmBuild", method, layout, faces, -1, -1))
+
     for method in (D, "Phong"):
         for layout in (0, 1):
             a, b = nspf(build(method, layout, 1000, 1)), nspf(build(method, layout, 4000000, 1))
             r = ratio(b, a)
             if r is not None:
                 row(f"{method} ns/face at 4M <= 1.5x at 1K, 1 thread, {LAYOUTS[layout]}",
+                    f"{r:.2f}x ({a:.0f} -> {b:.0f} ns)", r <= 1.5)
+            a, b = nspf(warm(method, layout, 1000)), nspf(warm(method, layout, 4000000))
+            r = ratio(b, a)
+            if r is not None:
+                row(f"(the same after an untimed build of the same mesh, BM_WarmBuild)",
                     f"{r:.2f}x ({a:.0f} -> {b:.0f} ns)", r <= 1.5)
     # Phong against dc705f9's build table (docs/results.md there: the issue's reference), which
     # report-scale.sh passes; another run and load, so only a rough check: the side by side one is
@@ -216,6 +224,19 @@ def main():
         for key in speedups:
             run = runs[key]
             w(f"| {key[1]} | {key[3]} | {run['one_thread_ms']:.1f} | {run['all_threads_ms']:.1f} | {run['speed_up']:.2f}x |")
+        w("")
+    warms = sorted(k for k in runs if k[0] == "BM_WarmBuild")
+    if warms:
+        w("BM_WarmBuild: the one-thread build timed after an untimed build of the same mesh in the same")
+        w("process, beside BM_ScaleBuild's single builds, which meet memory the process has not used yet")
+        w("(on this VM a first touch costs about 2.2 ms per MB in 4 KiB pages; docs/method.md, section 13).")
+        w("ns per face.")
+        w("")
+        w("| method | layout | faces | BM_ScaleBuild | BM_WarmBuild | warm / single |")
+        w("|---|---|---|---|---|---|")
+        for key in warms:
+            single, again = nspf(build(key[1], key[2], key[3], 1)), nspf(runs[key])
+            w(f"| {key[1]} | {LAYOUTS[key[2]]} | {key[3]} | {fmt(single)} | {fmt(again)} | {fmt(ratio(again, single), 2)} |")
         w("")
 
     # ---- Memory
