@@ -162,7 +162,8 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     // Fans are numbered in the order of their smallest corner, their set's root, and the links
     // become the fans' numbers in place (12 bytes a face fewer at this step's peak than a second
     // array, and on several threads no fresh pages: faulting in such an array took most of this
-    // step's time with two threads). Every link points to a smaller corner of the same set.
+    // step's time with two threads). A root links to itself, every other corner to a smaller
+    // corner of its set.
     Fans fans;
     Buffer<std::uint32_t>& links = sets.parents();
     if (chunkCount(threads, cornerCount) == 1) {
@@ -176,25 +177,20 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
             if (fans.fanOfCorner[c] == fan) fans.vertexOfFan[fan++] = vertexAt(triangles, c);
         return fans;
     }
-    // On several, two passes. First each chunk points its corners' links at their roots, in
-    // increasing order, and counts its roots: a link into the chunk already points at its root,
-    // one into an earlier chunk is followed there (atomically: that chunk rewrites its links at
-    // the same time, each to its root, an ancestor too). Then each chunk numbers its roots from
-    // the count of those before it and renames its corners whose root is in it (met before
-    // them), deferring the others (roots in earlier chunks, numbered by another thread: few, on
-    // a coherent mesh), renamed after from their roots' numbers.
+    // On several, each chunk reads and writes only its own links, in two passes. First it counts
+    // its roots and, in increasing order, gives each corner whose parent is in the chunk that
+    // parent's link (already its root, or a corner of an earlier chunk). Then it numbers its roots
+    // from the count of those before it and renames the corners whose root is in it; the others,
+    // linked into an earlier chunk (few, on a coherent mesh), take that corner's number after
+    // the chunks, chunk by chunk in order, so that the corner has its own by then.
     const std::size_t chunks = chunkCount(threads, cornerCount);
     Buffer<std::uint32_t> fansBefore(chunks + 1, 0);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t roots = 0;
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            std::uint32_t root = links[c];  // only this chunk writes it
-            if (root == c) ++roots;
-            else if (root >= begin) root = links[root];
-            else
-                for (std::uint32_t up; (up = std::atomic_ref<std::uint32_t>(links[root]).load(std::memory_order_relaxed)) != root;)
-                    root = up;
-            std::atomic_ref<std::uint32_t>(links[c]).store(root, std::memory_order_relaxed);
+            const std::uint32_t parent = links[c];
+            if (parent == c) ++roots;
+            else if (parent >= begin) links[c] = links[parent];
         }
         fansBefore[chunk + 1] = roots;
     });
@@ -204,20 +200,20 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t fan = fansBefore[chunk];
         for (auto c = std::uint32_t(begin); c < end; ++c) {
-            const std::uint32_t root = links[c];
-            if (root == c) {
+            const std::uint32_t link = links[c];
+            if (link == c) {
                 fans.vertexOfFan[fan] = vertexAt(triangles, c);
                 links[c] = fan++;
-            } else if (root >= begin) {
-                links[c] = links[root];  // numbered already: root < c
+            } else if (link >= begin) {
+                links[c] = links[link];  // a root of this chunk, below c: numbered already
             } else {
-                deferred[chunk].push_back(c);  // keeps its root
+                deferred[chunk].push_back(c);
             }
         }
     });
-    for (const Buffer<std::uint32_t>& corners : deferred)
+    for (const Buffer<std::uint32_t>& corners : deferred)  // in chunk order
         forEachChunk(threads, corners.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-            for (std::size_t i = begin; i < end; ++i) links[corners[i]] = links[links[corners[i]]];  // a root's number
+            for (std::size_t i = begin; i < end; ++i) links[corners[i]] = links[links[corners[i]]];
         });
     fans.fanOfCorner = std::move(links);
     return fans;
