@@ -170,12 +170,13 @@ void BM_ScaleBuild(benchmark::State& state, Method method) {
     state.counters["field_bytes_per_face"] = double(fieldBytes) / faces;
 }
 
-// The same one-thread build timed after an untimed one of the same mesh, in the same process.
-// BM_ScaleBuild's rows of millions of faces are single builds that meet memory the process has
-// not used yet, and on the project's VM that costs most: a first touch takes about 2.2 ms per MB
-// in 4 KiB pages and 1.3 ms per MB in huge pages the first time, 0.06-0.2 after (docs/method.md,
-// section 13). These rows show what the passes cost once that memory is at hand. Args: layout,
-// faces.
+// The same one-thread build timed right after an identical untimed one, in the same process.
+// BM_ScaleBuild's rows of millions of faces are one build a repetition, after whatever ran before
+// it, and on the project's VM a first touch of memory costs much: about 2.2 ms per MB in 4 KiB
+// pages, and in huge pages 1.3 ms per MB the first time, 0.06-0.2 after (docs/method.md, section
+// 13). Here the build before has just used the same amount. It still faults in pages (glibc
+// returns large blocks on free), but fewer (Phong, 4M faces: 4641 minor faults on a first build
+// in a process, 3208 on each after). Args: layout, faces.
 void BM_WarmBuild(benchmark::State& state, Method method) {
     const Mesh& mesh = meshFor(Layout(state.range(0)), std::size_t(state.range(1)));
     Options options{method};

@@ -3,7 +3,7 @@
 # per method from 1K to 4M faces, generated and shuffled, the real meshes, Embree's BVH build
 # beside it, refits, evaluation from several threads; 5 repetitions interleaved at random) and
 # writes docs/generated/scale.md and docs/generated/scale/ (ns_per_face.png, the raw JSON).
-# About 9 minutes on 2 shared cores. Usage: scripts/report-scale.sh [build-dir] [--with-16m]
+# About 11 minutes on 2 shared cores. Usage: scripts/report-scale.sh [build-dir] [--with-16m]
 # (--with-16m adds the 16M-face runs: about 8 GB of memory and several more minutes).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,7 +19,7 @@ cmake --build "$build" -j "$(nproc)" --target bsnormal_scale_benchmarks
 mkdir -p "$out"
 {
     echo "date:       $(date -u '+%Y-%m-%d %H:%M UTC')"
-    echo "commit:     $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+    echo "commit:     $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
     echo "cpu:        $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
     echo "compiler:   $(c++ --version | head -1)"
     echo "embree:     $(dpkg-query -W -f='${Version}' libembree-dev 2>/dev/null || echo 'not installed')"

@@ -139,8 +139,8 @@ def main():
             a, b = nspf(warm(method, layout, 1000)), nspf(warm(method, layout, 4000000))
             r = ratio(b, a)
             if r is not None:
-                row(f"(the same after an untimed build of the same mesh, BM_WarmBuild)",
-                    f"{r:.2f}x ({a:.0f} -> {b:.0f} ns)", r <= 1.5)
+                row(f"{method} ns/face at 4M <= 1.5x at 1K, 1 thread, {LAYOUTS[layout]}, right after an identical "
+                    "untimed build (BM_WarmBuild)", f"{r:.2f}x ({a:.0f} -> {b:.0f} ns)", r <= 1.5)
     # Phong against dc705f9's build table (docs/results.md there: the issue's reference), which
     # report-scale.sh passes; another run and load, so only a rough check: the side by side one is
     # scripts/compare-evaluation.sh dc705f9 5 'BM_Build/Phong/'.
@@ -227,10 +227,12 @@ def main():
         w("")
     warms = sorted(k for k in runs if k[0] == "BM_WarmBuild")
     if warms:
-        w("BM_WarmBuild: the one-thread build timed after an untimed build of the same mesh in the same")
-        w("process, beside BM_ScaleBuild's single builds, which meet memory the process has not used yet")
-        w("(on this VM a first touch costs about 2.2 ms per MB in 4 KiB pages; docs/method.md, section 13).")
-        w("ns per face.")
+        w("BM_WarmBuild: the one-thread build timed right after an identical untimed one in the same")
+        w("process, beside BM_ScaleBuild's rows (one build a repetition at millions of faces, after")
+        w("whatever ran before it). On this VM a first touch of memory costs about 2.2 ms per MB in 4 KiB")
+        w("pages (docs/method.md, section 13); right after the same build it still faults in pages (glibc")
+        w("returns large blocks on free), but fewer: Phong at 4M faces 4641 minor faults on a first build")
+        w("in a process, 3208 on each after (temporary counters, one thread). ns per face.")
         w("")
         w("| method | layout | faces | BM_ScaleBuild | BM_WarmBuild | warm / single |")
         w("|---|---|---|---|---|---|")

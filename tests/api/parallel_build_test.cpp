@@ -80,8 +80,9 @@ MeshView viewOf(const Case& c) { return c.supplied ? c.mesh.view() : c.mesh.view
 
 TEST_CASE("Parallel build: 4 threads give the field 1 thread gives, bit for bit, every method, in order and shuffled",
           "[concurrency]") {
-    // Shuffled, most of a fan's links cross chunks: under ThreadSanitizer, step 4's numbering
-    // follows links into chunks that rewrite theirs at the same time.
+    // Shuffled, PN's and BSpline's fans (built in the caller's order; Cubic and Phong reorder a
+    // mesh this large) link across chunks at most of their corners: step 4's numbering defers
+    // them, and its chunks must not touch each other's links (ThreadSanitizer).
     const Mesh torus = suite::irregularTorus(256, 64, 7).mesh;
     const Mesh shuffled = test::shuffled(torus, 5);
     for (const Mesh* mesh : {&torus, &shuffled})
