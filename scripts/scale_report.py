@@ -214,32 +214,40 @@ def main():
     w("")
     w("![ns per face against faces](scale/ns_per_face.png)")
     w("")
-    speedups = sorted(k for k in runs if k[0] == "BM_SpeedUp")
-    if speedups:
-        w("BM_SpeedUp: builds of one thread and of all threads in turn in one loop (which goes first")
-        w("alternating), one process and heap, after an untimed build of each; means of the loop's builds.")
+    def runs_table(kind, caption, header, cells):
+        """The caption's lines, then a row of cells(key, run) per run of benchmark `kind`; nothing
+        where the run has none."""
+        keys = sorted(k for k in runs if k[0] == kind)
+        if not keys:
+            return
+        for line in caption:
+            w(line)
         w("")
-        w("| method | faces | 1 thread ms | all threads ms | speed-up |")
-        w("|---|---|---|---|---|")
-        for key in speedups:
-            run = runs[key]
-            w(f"| {key[1]} | {key[3]} | {run['one_thread_ms']:.1f} | {run['all_threads_ms']:.1f} | {run['speed_up']:.2f}x |")
+        w("| " + " | ".join(header) + " |")
+        w("|---" * len(header) + "|")
+        for key in keys:
+            w("| " + " | ".join(cells(key, runs[key])) + " |")
         w("")
-    warms = sorted(k for k in runs if k[0] == "BM_WarmBuild")
-    if warms:
-        w("BM_WarmBuild: the one-thread build timed right after an identical untimed one in the same")
-        w("process, beside BM_ScaleBuild's rows (one build a repetition at millions of faces, after")
-        w("whatever ran before it). On this VM a first touch of memory costs about 2.2 ms per MB in 4 KiB")
-        w("pages (docs/method.md, section 13); right after the same build it still faults in pages (glibc")
-        w("returns large blocks on free), but fewer: Phong at 4M faces 4641 minor faults on a first build")
-        w("in a process, 3208 on each after (temporary counters, one thread). ns per face.")
-        w("")
-        w("| method | layout | faces | BM_ScaleBuild | BM_WarmBuild | warm / single |")
-        w("|---|---|---|---|---|---|")
-        for key in warms:
-            single, again = nspf(build(key[1], key[2], key[3], 1)), nspf(runs[key])
-            w(f"| {key[1]} | {LAYOUTS[key[2]]} | {key[3]} | {fmt(single)} | {fmt(again)} | {fmt(ratio(again, single), 2)} |")
-        w("")
+
+    runs_table("BM_SpeedUp",
+               ["BM_SpeedUp: builds of one thread and of all threads in turn in one loop (which goes first",
+                "alternating), one process and heap, after an untimed build of each; means of the loop's builds."],
+               ["method", "faces", "1 thread ms", "all threads ms", "speed-up"],
+               lambda key, run: [key[1], str(key[3]), f"{run['one_thread_ms']:.1f}", f"{run['all_threads_ms']:.1f}",
+                                 f"{run['speed_up']:.2f}x"])
+
+    def warm_cells(key, run):
+        single, again = nspf(build(key[1], key[2], key[3], 1)), nspf(run)
+        return [key[1], LAYOUTS[key[2]], str(key[3]), fmt(single), fmt(again), fmt(ratio(again, single), 2)]
+
+    runs_table("BM_WarmBuild",
+               ["BM_WarmBuild: the one-thread build timed right after an identical untimed one in the same",
+                "process, beside BM_ScaleBuild's rows (one build a repetition at millions of faces, after",
+                "whatever ran before it). On this VM a first touch of memory costs about 2.2 ms per MB in 4 KiB",
+                "pages (docs/method.md, section 13); right after the same build it still faults in pages (glibc",
+                "returns large blocks on free), but fewer: Phong at 4M faces 4641 minor faults on a first build",
+                "in a process, 3208 on each after (temporary counters, one thread). ns per face."],
+               ["method", "layout", "faces", "BM_ScaleBuild", "BM_WarmBuild", "warm / single"], warm_cells)
 
     # ---- Memory
     w("## Peak heap during the build")
