@@ -199,6 +199,7 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
     std::vector<Buffer<std::uint32_t>> deferred(chunks);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         std::uint32_t fan = fansBefore[chunk];
+        Buffer<std::uint32_t> later;  // a local: the chunks' vector headers share a cache line
         for (auto c = std::uint32_t(begin); c < end; ++c) {
             const std::uint32_t link = links[c];
             if (link == c) {
@@ -207,9 +208,10 @@ Fans fansAcross(std::span<const glm::uvec3> triangles, const EdgeTopology& topol
             } else if (link >= begin) {
                 links[c] = links[link];  // a root of this chunk, below c: numbered already
             } else {
-                deferred[chunk].push_back(c);
+                later.push_back(c);
             }
         }
+        deferred[chunk].swap(later);
     });
     for (const Buffer<std::uint32_t>& corners : deferred)  // in chunk order
         forEachChunk(threads, corners.size(), [&](std::size_t begin, std::size_t end, std::size_t) {

@@ -221,17 +221,19 @@ void sumByCorners(Fans& fans, const FaceGeometry& geometry, const CornerWeights&
     };
     std::vector<Buffer<Deferred>> deferred(chunks);
     forEachChunk(threads, cornerCount, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        Buffer<Deferred> later;  // a local: the chunks' vector headers share a cache line
         for (auto c = std::uint32_t(begin); c < end; ++c) {
             if (geometry.degenerate(c / 3)) continue;
             const std::uint32_t fan = fans.fanOfCorner[c];
             const double w = weights(c);
             if (fan < own[chunk]) {
-                deferred[chunk].push_back({c, w});
+                later.push_back({c, w});
                 continue;
             }
             fans.normal[fan] += w * geometry.normal[c / 3];
             weightSum[fan] += w;
         }
+        deferred[chunk].swap(later);
     });
     for (std::size_t chunk = 1; chunk < chunks; ++chunk)
         for (const Deferred& d : deferred[chunk]) {
