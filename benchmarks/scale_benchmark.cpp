@@ -363,19 +363,18 @@ void registerAll(bool with16m) {
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime();
     }
-    // The flatness targets' sizes, for the default method and Phong.
-    std::vector<Method> warm = {Options{}.method};
-    if (Options{}.method != Method::Phong) warm.push_back(Method::Phong);
-    for (const Method m : warm)
+    // The default method, whose targets issue 13 sets, and Phong, its reference.
+    std::vector<Method> defaultAndPhong = {Options{}.method};
+    if (Options{}.method != Method::Phong) defaultAndPhong.push_back(Method::Phong);
+    // The flatness targets' sizes.
+    for (const Method m : defaultAndPhong)
         benchmark::RegisterBenchmark(runName("BM_WarmBuild", m).c_str(), BM_WarmBuild, m)
             ->ArgNames({"layout", "faces"})
             ->ArgsProduct({{kGrid, kShuffled}, {1000, 1000000, 4000000}})
             ->Unit(benchmark::kMillisecond)
             ->UseManualTime();
     // Four pairs a repetition (1M Cubic: about 15 s with the untimed pair).
-    std::vector<Method> speedUps = {Options{}.method};
-    if (Options{}.method != Method::Phong) speedUps.push_back(Method::Phong);
-    for (const Method m : speedUps)
+    for (const Method m : defaultAndPhong)
         benchmark::RegisterBenchmark(runName("BM_SpeedUp", m).c_str(), BM_SpeedUp, m)
             ->ArgNames({"layout", "faces"})
             ->Args({kGrid, 1000000})
